@@ -2,7 +2,7 @@
 
 use std::io::Write as _;
 
-use super::system::Locomotive;
+use super::system::MonolithicLocomotive;
 use super::track_model::TrackModel;
 use crate::drive::MeshStiffness;
 use crate::vehicle::dofs::{self, AXLES, BOGIES, CARBODY, ROT, X, Z};
@@ -77,7 +77,7 @@ impl Channels {
     pub fn record<T: TrackModel, K: MeshStiffness>(
         &mut self,
         t: f64,
-        system: &Locomotive<T, K>,
+        system: &MonolithicLocomotive<T, K>,
         u: &[f64],
         v: &[f64],
         a: &[f64],
@@ -176,7 +176,7 @@ impl<W: std::io::Write> ChannelSink for CsvChannelWriter<W> {
 /// Fills `row` with one sample of every channel (in [`channel_specs`] order) from the state
 /// `(u, v, a)`; `start_position_m` is the car body's track position at zero displacement.
 pub fn sample_row<T: TrackModel, K: MeshStiffness>(
-    system: &Locomotive<T, K>,
+    system: &MonolithicLocomotive<T, K>,
     u: &[f64],
     v: &[f64],
     a: &[f64],

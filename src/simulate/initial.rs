@@ -11,7 +11,7 @@
 //! makes the creep force balance the gear torque, the pinions sit at the angle where the mesh
 //! carries the motor torque ([`DriveUnit::static_pinion_angle`]) and turn at the kinematic ratio.
 
-use super::system::{LOCOMOTIVE_TRACK_START, LocoTrack, Locomotive, SimError};
+use super::system::{LOCOMOTIVE_TRACK_START, VehicleTrackCore, MonolithicLocomotive, SimError};
 use super::track_model::TrackModel;
 use crate::InputError;
 use crate::drive::{LineOfAction, MeshStiffness};
@@ -37,7 +37,7 @@ pub struct SteadyState {
     pub iterations: usize,
 }
 
-impl<T: TrackModel> LocoTrack<T> {
+impl<T: TrackModel> VehicleTrackCore<T> {
     /// Static equilibrium in steady running at `speed_m_s` with the drive loads `drives` and the
     /// creep forces `creep_n` (they must balance the coupler force for a true steady state).
     pub fn steady_state(
@@ -174,7 +174,7 @@ pub fn steady_drive_loads(
     (loads, creep)
 }
 
-/// Full initial state `(u, v)` of a [`Locomotive`].
+/// Full initial state `(u, v)` of a [`MonolithicLocomotive`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct LocomotiveInitial {
     /// Displacements `[bodies | pinions | track]`.
@@ -187,7 +187,7 @@ pub struct LocomotiveInitial {
     pub motor_torque_nm: f64,
 }
 
-impl<T: TrackModel, K: MeshStiffness> Locomotive<T, K> {
+impl<T: TrackModel, K: MeshStiffness> MonolithicLocomotive<T, K> {
     /// Steady drive loads for the motor torque `torque_nm` on every drive
     /// ([`steady_drive_loads`]).
     pub fn steady_drive_loads(&self, torque_nm: f64) -> ([DriveLoads; AXLES], [f64; AXLES]) {
@@ -198,7 +198,7 @@ impl<T: TrackModel, K: MeshStiffness> Locomotive<T, K> {
     }
 
     /// Steady running at `speed_m_s` with the motor torque `torque_nm` on every drive; also sets
-    /// [`Locomotive::motor_torque_nm`].
+    /// [`MonolithicLocomotive::motor_torque_nm`].
     pub fn initial_state(
         &mut self,
         speed_m_s: f64,

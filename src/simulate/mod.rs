@@ -3,9 +3,9 @@
 //! - [`track_model`]: what the coupled model needs from a track ([`TrackModel`]), and a rigid track
 //!   (for vehicle-only checks);
 //! - [`zhai_track`]: Zhai's ballasted track as a [`TrackModel`] ([`ZhaiTrack`], the default);
-//! - [`system`]: the core [`LocoTrack`] (bodies, track, contacts, irregularity) and its two
-//!   assemblies, [`ExternalDrives`] (drive loads as inputs: the LocomotiveTrack FMU) and
-//!   [`Locomotive`] (drive units inside: the monolithic solver);
+//! - [`system`]: the core [`VehicleTrackCore`] (bodies, track, contacts, irregularity) and its two
+//!   assemblies, [`ExternalDriveLocomotive`] (drive loads as inputs: the LocomotiveTrack FMU) and
+//!   [`MonolithicLocomotive`] (drive units inside: the monolithic solver);
 //! - [`initial`]: static equilibrium and the steady-running initial state.
 
 pub mod initial;
@@ -14,7 +14,7 @@ pub mod track_model;
 pub mod zhai_track;
 
 pub use initial::{LocomotiveInitial, SteadyState};
-pub use system::{ContactSnapshot, ExternalDrives, LocoTrack, Locomotive, PartTimes, SimError};
+pub use system::{ContactSnapshot, ExternalDriveLocomotive, VehicleTrackCore, MonolithicLocomotive, PartTimes, SimError};
 pub use track_model::{RigidTrack, TrackModel};
 pub use zhai_track::ZhaiTrack;
 

@@ -7,7 +7,7 @@ use serde::Serialize;
 
 use super::channels::{ChannelSink, Channels, sample_row};
 use super::scenario::{Model, Scenario, ValidatedScenario};
-use super::system::{LocoTrack, Locomotive, SimError};
+use super::system::{VehicleTrackCore, MonolithicLocomotive, SimError};
 use super::track_model::TrackModel;
 use super::zhai_track::ZhaiTrack;
 use crate::InputError;
@@ -19,12 +19,6 @@ use crate::irregularity::IrregularityProfile;
 use crate::vehicle::dofs::{self, AXLES, BODY_DOFS, ROT};
 use crate::vehicle::traction::train_resistance_n;
 use crate::vehicle::{SpeedController, TractionCharacteristic, Vehicle, VehicleLoads};
-
-/// The track the scenario runs on: Zhai's ballasted track.
-pub type ScenarioTrack = ZhaiTrack;
-
-/// The monolithic model of a scenario.
-pub type ScenarioLocomotive = Locomotive<ScenarioTrack, TvmsTable>;
 
 /// Statistics of one channel over the run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -153,7 +147,7 @@ pub fn build_core<T: TrackModel>(
     rear_wheel_start_m: f64,
     duration_s: f64,
     distance_m: f64,
-) -> Result<LocoTrack<T>, SimError> {
+) -> Result<VehicleTrackCore<T>, SimError> {
     let vehicle = build_vehicle(model)?;
     let contact = ContactModel::new(model.contact())?;
     let wheel_span = model.wheel_span_m();
@@ -174,7 +168,7 @@ pub fn build_core<T: TrackModel>(
         model.irregularity(),
         irregularity_length_m(model, distance),
     )?;
-    let mut core = LocoTrack::new(vehicle, track, contact, profile, rear_wheel_start_m);
+    let mut core = VehicleTrackCore::new(vehicle, track, contact, profile, rear_wheel_start_m);
     core.coupler_force_n = -train_resistance_n(model.traction(), model.speed_m_s());
     Ok(core)
 }
@@ -182,12 +176,12 @@ pub fn build_core<T: TrackModel>(
 /// Builds the monolithic locomotive of a scenario (validated here, once) on its Zhai track, the
 /// rearmost wheelset at the track's start position. Returns the model and the track position of
 /// the car body at zero displacement.
-pub fn build_locomotive(s: &Scenario) -> Result<(ScenarioLocomotive, f64), SimError> {
+pub fn build_locomotive(s: &Scenario) -> Result<(MonolithicLocomotive<ZhaiTrack, TvmsTable>, f64), SimError> {
     build_validated(&s.validate()?)
 }
 
 /// [`build_locomotive`] of a validated scenario.
-pub fn build_validated(s: &ValidatedScenario) -> Result<(ScenarioLocomotive, f64), SimError> {
+pub fn build_validated(s: &ValidatedScenario) -> Result<(MonolithicLocomotive<ZhaiTrack, TvmsTable>, f64), SimError> {
     let track = scenario_track(s)?;
     let start = track.start_position_m();
     assemble(s, track, start)
@@ -198,7 +192,7 @@ pub fn build_locomotive_on<T: TrackModel>(
     s: &Scenario,
     track: T,
     rear_wheel_start_m: f64,
-) -> Result<(Locomotive<T, TvmsTable>, f64), SimError> {
+) -> Result<(MonolithicLocomotive<T, TvmsTable>, f64), SimError> {
     assemble(&s.validate()?, track, rear_wheel_start_m)
 }
 
@@ -207,7 +201,7 @@ fn assemble<T: TrackModel>(
     s: &ValidatedScenario,
     track: T,
     rear_wheel_start_m: f64,
-) -> Result<(Locomotive<T, TvmsTable>, f64), SimError> {
+) -> Result<(MonolithicLocomotive<T, TvmsTable>, f64), SimError> {
     let model = s.model();
     let units = build_drive_units(model)?;
     let core = build_core(
@@ -219,7 +213,7 @@ fn assemble<T: TrackModel>(
     )?;
     let rear_to_cg = -model.vehicle().wheelset_offset_m(AXLES - 1);
     Ok((
-        Locomotive::new(core, units),
+        MonolithicLocomotive::new(core, units),
         rear_wheel_start_m + rear_to_cg,
     ))
 }
@@ -245,7 +239,7 @@ fn assemble<T: TrackModel>(
 ///   rail-shape Gram matrix at the wheels ([`TrackModel::rail_shape_gram`]): the Hertz spring
 ///   against the rail's modal mass.
 pub fn highest_circular_frequency<T: TrackModel, K: MeshStiffness>(
-    loco: &Locomotive<T, K>,
+    loco: &MonolithicLocomotive<T, K>,
     wheel_loads_n: &[f64; AXLES],
     mesh_stiffness_max_n_m: f64,
 ) -> Result<f64, InputError> {
@@ -390,7 +384,7 @@ pub fn run_scenario_into(
 /// pass `|_, _| false` otherwise.
 pub fn run_locomotive<T: TrackModel, K: MeshStiffness>(
     s: &Scenario,
-    loco: &mut Locomotive<T, K>,
+    loco: &mut MonolithicLocomotive<T, K>,
     start_position_m: f64,
     progress: &mut dyn FnMut(f64),
     perturb: impl FnMut(f64, &mut [f64]) -> bool,
@@ -460,7 +454,7 @@ impl RunningStats {
 /// The time loop over a built model, every output row handed to `sink` (see [`run_locomotive`]).
 pub fn run_locomotive_into<T: TrackModel, K: MeshStiffness>(
     s: &Scenario,
-    loco: &mut Locomotive<T, K>,
+    loco: &mut MonolithicLocomotive<T, K>,
     start_position_m: f64,
     progress: &mut dyn FnMut(f64),
     mut perturb: impl FnMut(f64, &mut [f64]) -> bool,
@@ -490,7 +484,7 @@ pub fn run_locomotive_into<T: TrackModel, K: MeshStiffness>(
     let mut z = Zhai::new(loco, s.step_s, 0.0, &init.u, &init.v).map_err(step_error)?;
     let mut stats = RunningStats::new();
     let mut row = Vec::with_capacity(stats.main.len());
-    let mut record = |t: f64, loco: &Locomotive<T, K>, z: &Zhai| -> Result<(), SimError> {
+    let mut record = |t: f64, loco: &MonolithicLocomotive<T, K>, z: &Zhai| -> Result<(), SimError> {
         sample_row(loco, z.u(), z.v(), z.a(), start_position_m, &mut row);
         stats.add(&row);
         sink.push(t, &row)?;

@@ -1,10 +1,10 @@
 //! The coupled locomotive-track system, as two thin assemblies over one core.
 //!
-//! [`LocoTrack`] is the core: the vehicle bodies, a track, the four Hertz/creep contacts and the
+//! [`VehicleTrackCore`] is the core: the vehicle bodies, a track, the four Hertz/creep contacts and the
 //! rail irregularity; it evaluates all accelerations for given drive loads. Over it:
-//! - [`ExternalDrives`]: drive loads are inputs (the LocoTrack FMU; the drive units run elsewhere),
+//! - [`ExternalDriveLocomotive`]: drive loads are inputs (the LocomotiveTrack FMU; the drive units run elsewhere),
 //!   state `[bodies 33 | track]`;
-//! - [`Locomotive`]: the four drive units inside (the monolithic solver), state
+//! - [`MonolithicLocomotive`]: the four drive units inside (the monolithic solver), state
 //!   `[bodies 33 | pinions 4 | track]`, motor torques as inputs set by the traction controller.
 //!
 //! Contact (Zhai's convention, all downward): compression `dz = z_w - z_r(x_w) - z_0(x_w)` with the
@@ -49,7 +49,7 @@ pub enum SimError {
 }
 
 /// Wall time spent per part of the model (filled only when profiling is switched on with
-/// [`LocoTrack::set_profiling`]; the timers cost about 0.1 us per evaluation).
+/// [`VehicleTrackCore::set_profiling`]; the timers cost about 0.1 us per evaluation).
 #[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
 pub struct PartTimes {
     /// Track: rail under the wheels and track accelerations (s).
@@ -90,7 +90,7 @@ pub struct ContactSnapshot {
 
 /// Vehicle + track + contacts + irregularity, with the drive loads given.
 #[derive(Debug, Clone)]
-pub struct LocoTrack<T> {
+pub struct VehicleTrackCore<T> {
     vehicle: Vehicle,
     track: T,
     contact: ContactModel,
@@ -102,7 +102,7 @@ pub struct LocoTrack<T> {
     timers: Option<PartTimes>,
 }
 
-impl<T: TrackModel> LocoTrack<T> {
+impl<T: TrackModel> VehicleTrackCore<T> {
     /// Couples the parts; the rearmost wheelset starts at track position `rear_wheel_start_m`.
     pub fn new(
         vehicle: Vehicle,
@@ -283,16 +283,16 @@ impl<T: TrackModel> LocoTrack<T> {
 
 /// The LocomotiveTrack assembly: drive loads are inputs. State `[bodies 33 | track]`.
 #[derive(Debug, Clone)]
-pub struct ExternalDrives<T> {
+pub struct ExternalDriveLocomotive<T> {
     /// The core.
-    pub core: LocoTrack<T>,
+    pub core: VehicleTrackCore<T>,
     /// Loads of the four drives, held over a step (inputs).
     pub drive_loads: [DriveLoads; AXLES],
 }
 
-impl<T: TrackModel> ExternalDrives<T> {
+impl<T: TrackModel> ExternalDriveLocomotive<T> {
     /// Wraps a core with zero drive loads.
-    pub fn new(core: LocoTrack<T>) -> Self {
+    pub fn new(core: VehicleTrackCore<T>) -> Self {
         Self {
             core,
             drive_loads: [DriveLoads::default(); AXLES],
@@ -314,7 +314,7 @@ impl<T: TrackModel> ExternalDrives<T> {
     }
 
     /// Accelerations after the drive loads changed, at the state of the last evaluation (see
-    /// [`LocoTrack::reevaluate_bodies`]): the track part of `a` is kept.
+    /// [`VehicleTrackCore::reevaluate_bodies`]): the track part of `a` is kept.
     pub fn refresh_drive_loads(&mut self, u: &[f64], v: &[f64], a: &mut [f64]) {
         let (ba, _) = a.split_at_mut(BODY_DOFS);
         self.core
@@ -327,7 +327,7 @@ impl<T: TrackModel> ExternalDrives<T> {
     }
 
     /// After a step of `z`: advance a travelling track window if it is due (see
-    /// [`Locomotive::advance_track_window`]). Returns whether it advanced.
+    /// [`MonolithicLocomotive::advance_track_window`]). Returns whether it advanced.
     pub fn advance_track_window(&mut self, z: &mut Zhai) -> Result<bool, StepError<SimError>> {
         if self.core.shift_track_window(z, BODY_DOFS) == 0 {
             return Ok(false);
@@ -337,14 +337,14 @@ impl<T: TrackModel> ExternalDrives<T> {
     }
 }
 
-/// Index of the first track DOF in the [`Locomotive`] state.
+/// Index of the first track DOF in the [`MonolithicLocomotive`] state.
 pub const LOCOMOTIVE_TRACK_START: usize = BODY_DOFS + AXLES;
 
 /// The monolithic locomotive: core plus four drive units. State `[bodies 33 | pinions 4 | track]`.
 #[derive(Debug, Clone)]
-pub struct Locomotive<T, K> {
+pub struct MonolithicLocomotive<T, K> {
     /// The core.
-    pub core: LocoTrack<T>,
+    pub core: VehicleTrackCore<T>,
     /// The drive units (drive k on wheelset k).
     pub drives: [DriveUnit<K>; AXLES],
     /// Motor air-gap torques (N m), held over a step (set by the traction controller).
@@ -352,9 +352,9 @@ pub struct Locomotive<T, K> {
     last_mesh: [MeshState; AXLES],
 }
 
-impl<T: TrackModel, K: MeshStiffness> Locomotive<T, K> {
+impl<T: TrackModel, K: MeshStiffness> MonolithicLocomotive<T, K> {
     /// Assembles the core and the drive units.
-    pub fn new(core: LocoTrack<T>, drives: [DriveUnit<K>; AXLES]) -> Self {
+    pub fn new(core: VehicleTrackCore<T>, drives: [DriveUnit<K>; AXLES]) -> Self {
         Self {
             core,
             drives,
@@ -419,10 +419,10 @@ impl<T: TrackModel, K: MeshStiffness> Locomotive<T, K> {
     }
 }
 
-impl<T: TrackModel, K: MeshStiffness> SecondOrderSystem for Locomotive<T, K> {
+impl<T: TrackModel, K: MeshStiffness> SecondOrderSystem for MonolithicLocomotive<T, K> {
     type Error = SimError;
     fn dofs(&self) -> usize {
-        Locomotive::dofs(self)
+        MonolithicLocomotive::dofs(self)
     }
     fn accelerations(
         &mut self,
@@ -431,17 +431,17 @@ impl<T: TrackModel, K: MeshStiffness> SecondOrderSystem for Locomotive<T, K> {
         v: &[f64],
         a: &mut [f64],
     ) -> Result<(), SimError> {
-        Locomotive::accelerations(self, u, v, a)
+        MonolithicLocomotive::accelerations(self, u, v, a)
     }
     fn dof_name(&self, index: usize) -> String {
-        Locomotive::dof_name(self, index)
+        MonolithicLocomotive::dof_name(self, index)
     }
 }
 
-impl<T: TrackModel> SecondOrderSystem for ExternalDrives<T> {
+impl<T: TrackModel> SecondOrderSystem for ExternalDriveLocomotive<T> {
     type Error = SimError;
     fn dofs(&self) -> usize {
-        ExternalDrives::dofs(self)
+        ExternalDriveLocomotive::dofs(self)
     }
     fn accelerations(
         &mut self,
@@ -450,9 +450,9 @@ impl<T: TrackModel> SecondOrderSystem for ExternalDrives<T> {
         v: &[f64],
         a: &mut [f64],
     ) -> Result<(), SimError> {
-        ExternalDrives::accelerations(self, u, v, a)
+        ExternalDriveLocomotive::accelerations(self, u, v, a)
     }
     fn dof_name(&self, index: usize) -> String {
-        ExternalDrives::dof_name(self, index)
+        ExternalDriveLocomotive::dof_name(self, index)
     }
 }

@@ -5,7 +5,7 @@ use rustfft::num_complex::Complex64;
 
 use super::run::{build_locomotive, build_locomotive_on, run_locomotive};
 use super::scenario::Scenario;
-use super::system::{ExternalDrives, LOCOMOTIVE_TRACK_START, Locomotive, SimError};
+use super::system::{ExternalDriveLocomotive, LOCOMOTIVE_TRACK_START, MonolithicLocomotive, SimError};
 use super::track_model::{RigidTrack, TrackModel};
 use crate::drive::{DriveInputs, DriveUnit, MeshState, MeshStiffness};
 use crate::gear::TvmsTable;
@@ -49,7 +49,7 @@ fn amplitude_near(df: f64, amp: &[f64], f: f64, width: f64) -> f64 {
 /// keeps them (the initial state is an equilibrium of the dynamic equations).
 fn check_rest_loads<T: TrackModel, K: MeshStiffness>(
     s: &Scenario,
-    loco: &mut Locomotive<T, K>,
+    loco: &mut MonolithicLocomotive<T, K>,
     start: f64,
 ) -> [f64; AXLES] {
     loco.core.coupler_force_n = 0.0;
@@ -355,7 +355,7 @@ fn external_drives_fed_by_drive_units_reproduce_the_monolithic_locomotive() {
 
     let split_u: Vec<f64> = [&init.u[..BODY_DOFS], &init.u[LOCOMOTIVE_TRACK_START..]].concat();
     let split_v: Vec<f64> = [&init.v[..BODY_DOFS], &init.v[LOCOMOTIVE_TRACK_START..]].concat();
-    let mut ext = ExternalDrives::new(loco.core.clone());
+    let mut ext = ExternalDriveLocomotive::new(loco.core.clone());
     let vehicle = loco.core.vehicle().clone();
     let inputs_at = |u: &[f64], v: &[f64]| -> [DriveInputs; AXLES] {
         std::array::from_fn(|k| vehicle.drive_inputs(k, u, v, torque))

@@ -1,7 +1,7 @@
 //! The LocomotiveTrack FMU: the Bo-Bo locomotive on Zhai's track with its four drives external
 //! (each coupled to a GearTransmission FMU through the variables `drive[k].*`).
 //!
-//! - [`model`]: the [`crate::fmi::FmuModel`] over [`crate::simulate::ExternalDrives`];
+//! - [`model`]: the [`crate::fmi::FmuModel`] over [`crate::simulate::ExternalDriveLocomotive`];
 //! - [`variables`]: value references by block and the variable table;
 //! - [`parameters`]: every parameter declared once, and the scenario they describe;
 //! - `documentation.html`: the FMU's documentation text.

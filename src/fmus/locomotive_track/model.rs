@@ -1,5 +1,5 @@
 //! `LocomotiveTrack`: the locomotive on Zhai's track as an FMI 2.0 Co-Simulation model
-//! ([`FmuModel`]) over [`ExternalDrives`]`<`[`ZhaiTrack`]`>`: the bodies, the track, the contacts,
+//! ([`FmuModel`]) over [`ExternalDriveLocomotive`]`<`[`ZhaiTrack`]`>`: the bodies, the track, the contacts,
 //! the irregularity and the traction controller; the four drive units run in other FMUs
 //! (GearTransmission), coupled through the variables `drive[k].*`.
 //!
@@ -32,7 +32,7 @@ use crate::integrate::{StepError, Zhai};
 use crate::simulate::initial::steady_drive_loads;
 use crate::simulate::run::{build_core, traction_command};
 use crate::simulate::scenario::Model;
-use crate::simulate::system::{ExternalDrives, SimError};
+use crate::simulate::system::{ExternalDriveLocomotive, SimError};
 use crate::simulate::zhai_track::ZhaiTrack;
 use crate::track::Track;
 use crate::vehicle::dofs::{self, AXLES, BODY_DOFS, BOGIES, CARBODY, ROT, X, Z};
@@ -41,7 +41,7 @@ use crate::vehicle::{DriveLoads, SpeedController, TractionCharacteristic};
 impl LocomotiveTrackParams {
     /// Builds the assembly (without its initial state): vehicle, track, contacts, irregularity,
     /// coupler force.
-    fn build(&self) -> Result<(ExternalDrives<ZhaiTrack>, Model), SimError> {
+    fn build(&self) -> Result<(ExternalDriveLocomotive<ZhaiTrack>, Model), SimError> {
         let s = self.model()?;
         // The range check of the parameter table makes track.length >= 0.
         let track = if self.track_length_m > 0.0 {
@@ -61,14 +61,14 @@ impl LocomotiveTrackParams {
             other => other,
         })?;
         core.coupler_force_n = -self.train_resistance_n;
-        Ok((ExternalDrives::new(core), s))
+        Ok((ExternalDriveLocomotive::new(core), s))
     }
 }
 
 /// The running state after initialisation.
 #[derive(Debug, Clone)]
 struct Run {
-    system: ExternalDrives<ZhaiTrack>,
+    system: ExternalDriveLocomotive<ZhaiTrack>,
     saved: RunState,
     ratio: f64,
     characteristic: TractionCharacteristic,
@@ -191,7 +191,7 @@ impl Run {
     /// The running state over a built assembly.
     fn from_parts(
         params: &LocomotiveTrackParams,
-        system: ExternalDrives<ZhaiTrack>,
+        system: ExternalDriveLocomotive<ZhaiTrack>,
         s: &Model,
         saved: RunState,
     ) -> Result<Self, SimError> {
@@ -298,7 +298,7 @@ impl Run {
             };
         }
         if *inputs_changed {
-            // Only the body equations see the drive loads (exact; see LocoTrack::reevaluate_bodies).
+            // Only the body equations see the drive loads (exact; see VehicleTrackCore::reevaluate_bodies).
             zhai.update_accelerations(system, |sys, u, v, a| sys.refresh_drive_loads(u, v, a))
                 .map_err(step_failure)?;
             *inputs_changed = false;
@@ -356,7 +356,7 @@ impl Run {
     }
 
     /// The accelerations at the current state with the drive loads `inputs` (motor torques
-    /// kept): only the body equations see them (exact; see LocoTrack::reevaluate_bodies).
+    /// kept): only the body equations see them (exact; see VehicleTrackCore::reevaluate_bodies).
     fn refresh(&mut self, inputs: &[DriveLoads; AXLES]) -> Result<(), ModelError> {
         let system = &mut self.system;
         for (d, input) in system.drive_loads.iter_mut().zip(inputs) {
