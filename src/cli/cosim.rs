@@ -10,7 +10,7 @@ use crate::cli::BadInput;
 use crate::cli::interrupt::Interrupt;
 use crate::cli::limits::UnpackArgs;
 use crate::cli::simulate::write_channels_csv;
-use locogear::cosim::system::{GEAR_FMU, LOCOMOTIVE_FMU};
+use locogear::cosim::locomotive_ssp::{GEAR_FMU, LOCOMOTIVE_FMU};
 use locogear::cosim::{
     ComponentIo, CosimControl, CosimError, CosimOptions, run_cosim_recording_io, run_cosim_with,
 };

@@ -80,7 +80,7 @@ fn write_system(
     out: &std::path::Path,
     crack_depth_mm: f64,
 ) -> anyhow::Result<()> {
-    use locogear::cosim::system::{GEAR_FMU, LOCOMOTIVE_FMU};
+    use locogear::cosim::locomotive_ssp::{GEAR_FMU, LOCOMOTIVE_FMU};
     locogear::InputError::check_non_negative("crack_depth_mm", crack_depth_mm)?;
     let ssd = locogear::cosim::locomotive_system(
         &locogear::simulate::Scenario::default(),

@@ -2,7 +2,7 @@
 //! locogear's own master ([`crate::master`]) through an SSP system structure (docs/model.md sections 9
 //! and 10).
 //!
-//! - [`system`]: the SystemStructure.ssd of the reference system (components, connections, the
+//! - [`locomotive_ssp`]: the SystemStructure.ssd of the reference system (components, connections, the
 //!   parameter set that cracks drive 1), written into `systems/locomotive.ssp` with the FMUs by
 //!   `tools/build-fmus`;
 //! - [`run`]: runs an `.ssp` at a fixed communication step (Jacobi or Gauss–Seidel) and returns
@@ -11,7 +11,7 @@
 
 pub mod compare;
 pub mod run;
-pub mod system;
+pub mod locomotive_ssp;
 
 pub use compare::{
     COMPARED_CHANNELS, CompareError, PointComparison, compare_channel, compare_channels,
@@ -20,4 +20,4 @@ pub use run::{
     ComponentIo, CosimControl, CosimError, CosimOptions, CosimResult, CosimSummary, run_cosim,
     run_cosim_recording_io, run_cosim_with,
 };
-pub use system::locomotive_system;
+pub use locomotive_ssp::locomotive_system;

@@ -6,7 +6,7 @@ use std::time::Instant;
 
 use serde::Serialize;
 
-use super::system::{LOCOMOTIVE, drive_name};
+use super::locomotive_ssp::{LOCOMOTIVE, drive_name};
 use crate::InputError;
 use crate::fmus::gear_transmission as gt;
 use crate::master::ssp::{SspError, SspPackage};

@@ -12,7 +12,7 @@
 
 pub mod archive;
 pub mod fmi2;
-mod fmu;
+mod imported_fmu;
 mod library;
 pub mod logger;
 pub mod model_description;
@@ -20,7 +20,7 @@ pub mod model_description;
 pub use crate::fmi2_schema::{Value, VarType};
 pub use archive::{ArchiveError, UnpackBudget, UnpackLimits};
 pub use fmi2::Status;
-pub use fmu::{Fmu, FmuError, FmuInstance, FmuState, InstanceOptions};
+pub use imported_fmu::{Fmu, FmuError, FmuInstance, FmuState, InstanceOptions};
 pub use library::LibraryError;
 pub use logger::{LogRecord, LogSink};
 pub use model_description::{Causality, Initial, ModelDescription, ScalarVariable, Variability};

@@ -21,7 +21,7 @@ use quick_xml::XmlVersion;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 
 use super::archive::{self, ArchiveError, UnpackBudget};
-use super::fmu::{Fmu, FmuError};
+use super::imported_fmu::{Fmu, FmuError};
 use super::system::{MasterError, System, VarRef};
 use crate::fmi2_schema::{Value, VarType};
 

@@ -41,7 +41,7 @@ use std::time::Instant;
 
 use crate::InputError;
 
-use super::fmu::{Fmu, FmuError, FmuInstance, InstanceOptions};
+use super::imported_fmu::{Fmu, FmuError, FmuInstance, InstanceOptions};
 use super::model_description::Causality;
 use crate::fmi2_schema::{Value, VarType};
 

@@ -2,7 +2,7 @@
 
 use std::io::Write as _;
 
-use super::system::MonolithicLocomotive;
+use super::assembly::MonolithicLocomotive;
 use super::track_model::TrackModel;
 use crate::drive::MeshStiffness;
 use crate::vehicle::dofs::{self, AXLES, BOGIES, CARBODY, ROT, X, Z};

@@ -3,27 +3,31 @@
 //! - [`track_model`]: what the coupled model needs from a track ([`TrackModel`]), and a rigid track
 //!   (for vehicle-only checks);
 //! - [`zhai_track`]: Zhai's ballasted track as a [`TrackModel`] ([`ZhaiTrack`], the default);
-//! - [`system`]: the core [`VehicleTrackCore`] (bodies, track, contacts, irregularity) and its two
+//! - [`assembly`]: the core [`VehicleTrackCore`] (bodies, track, contacts, irregularity) and its two
 //!   assemblies, [`ExternalDriveLocomotive`] (drive loads as inputs: the LocomotiveTrack FMU) and
 //!   [`MonolithicLocomotive`] (drive units inside: the monolithic solver);
-//! - [`initial`]: static equilibrium and the steady-running initial state.
+//! - [`initial`]: static equilibrium and the steady-running initial state;
+//! - [`standalone`]: the standalone (monolithic) solver: build a scenario's model, the time loop
+//!   with the traction controller, the recorded channels and the summary;
+//! - [`scenario`]: the scenario file, validated once into model parameters and run settings;
+//! - [`channels`]: the output channels and where they are streamed to.
 
 pub mod initial;
-pub mod system;
+pub mod assembly;
 pub mod track_model;
 pub mod zhai_track;
 
 pub use initial::{LocomotiveInitial, SteadyState};
-pub use system::{ContactSnapshot, ExternalDriveLocomotive, VehicleTrackCore, MonolithicLocomotive, PartTimes, SimError};
+pub use assembly::{ContactSnapshot, ExternalDriveLocomotive, VehicleTrackCore, MonolithicLocomotive, PartTimes, SimError};
 pub use track_model::{RigidTrack, TrackModel};
 pub use zhai_track::ZhaiTrack;
 
 pub mod channels;
-pub mod run;
+pub mod standalone;
 pub mod scenario;
 
 pub use channels::{ChannelSink, Channels, CsvChannelWriter, DiscardChannels};
-pub use run::{
+pub use standalone::{
     ChannelStats, RunResult, RunSummary, build_locomotive, main_channel_stats, run_scenario,
     run_scenario_into, run_track_length_m,
 };

@@ -108,7 +108,7 @@ impl Scenario {
     /// Checks the scenario once, at the edge: its run settings ([`RunSettings`]), its speed
     /// profile against them, and its model ([`Model`]: every sub-table, the drive count, the gear
     /// pair with its crack and the table); the error names the field, the value and the limit.
-    /// The result is the only way into the builders of [`super::run`].
+    /// The result is the only way into the builders of [`super::standalone`].
     pub fn validate(&self) -> Result<ValidatedScenario, InputError> {
         let speed_m_s = check_speed_kmh(self.speed_kmh)?;
         let run = RunSettings::new(self.duration_s, self.step_s, self.sample_rate_hz)?;

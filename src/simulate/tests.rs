@@ -3,9 +3,9 @@
 use rustfft::FftPlanner;
 use rustfft::num_complex::Complex64;
 
-use super::run::{build_locomotive, build_locomotive_on, run_locomotive};
+use super::standalone::{build_locomotive, build_locomotive_on, run_locomotive};
 use super::scenario::Scenario;
-use super::system::{ExternalDriveLocomotive, LOCOMOTIVE_TRACK_START, MonolithicLocomotive, SimError};
+use super::assembly::{ExternalDriveLocomotive, LOCOMOTIVE_TRACK_START, MonolithicLocomotive, SimError};
 use super::track_model::{RigidTrack, TrackModel};
 use crate::drive::{DriveInputs, DriveUnit, MeshState, MeshStiffness};
 use crate::gear::TvmsTable;
@@ -442,7 +442,7 @@ fn model_and_run_settings_are_checked_apart() {
     let model = super::scenario::Model::new(&no_run).unwrap();
     assert_eq!(
         model.wheel_span_m(),
-        super::run::build_vehicle(&model)
+        super::standalone::build_vehicle(&model)
             .unwrap()
             .wheelset_positions_from_rear_m()[0]
     );

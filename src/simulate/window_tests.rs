@@ -1,6 +1,6 @@
 //! The moving track window against the full track it replaces (docs/model.md section 6).
 
-use super::run::{build_locomotive, run_locomotive};
+use super::standalone::{build_locomotive, run_locomotive};
 use super::scenario::Scenario;
 use crate::track::TrackModelKind;
 

@@ -3,7 +3,7 @@
 //! Sign conventions, checked against both modules: the track measures its displacements
 //! **downward** from the unloaded equilibrium, the vehicle its z **upward**; the contact
 //! compression of wheelset `k` is `dz = -u_z,k - z_r(x_k) - z_0(x_k)` (wheel down, rail down, rail
-//! dip down, [`super::system`]); the Hertz force `P = (dz / G)^1.5` pushes the wheelset **up**
+//! dip down, [`super::assembly`]); the Hertz force `P = (dz / G)^1.5` pushes the wheelset **up**
 //! (`+P` on its z) and the rails **down**: the track receives `+P` as its (downward) wheel load,
 //! i.e. the reaction `-P` in the vehicle's upward z. A [`crate::track::WheelLoad`] is the lumped
 //! force of the wheelset on both rails, as the planar vehicle's contact force is.

@@ -10,7 +10,7 @@
 //! - [`cases`]: the crack of every case;
 //! - [`solver`]: which model runs a case ([`Solver`], [`CaseSolver`]);
 //! - [`case`]: one case (TVMS, run, analysis);
-//! - [`run`]: all cases on a local thread pool ([`run_study`]), or the results of cases run
+//! - [`sweep`]: all cases on a local thread pool ([`run_study`]), or the results of cases run
 //!   elsewhere assembled into a study ([`collect`]);
 //! - [`measured`]: a case's channels through the measurement chain and the tachometer ASA;
 //! - [`replicas`]: every case `R` times with other seeds ([`run_replicated`]), or the runs of
@@ -34,7 +34,7 @@ pub mod measured;
 pub mod output;
 pub mod ranking;
 pub mod replicas;
-pub mod run;
+pub mod sweep;
 pub mod solver;
 
 pub use case::{CaseResult, ChannelResult, TvmsCurve};
@@ -43,7 +43,7 @@ pub use config::{CrackGrowth, StudyConfig};
 pub use flags::{FlagError, StudyFlags};
 pub use ranking::IndicatorTrend;
 pub use replicas::{ReplicatedStudy, StudyProgress, collect_replicated, run_replicated};
-pub use run::{StudyResult, collect, run_study};
+pub use sweep::{StudyResult, collect, run_study};
 pub use solver::{CaseSolver, Solver};
 
 use crate::InputError;

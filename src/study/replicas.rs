@@ -14,7 +14,7 @@ use super::case::{CaseResult, run_case};
 use super::cases::{StudyCase, build_cases};
 use super::config::StudyConfig;
 use super::detection::{IndicatorDetection, indicator_detection};
-use super::run::{StudyResult, collect};
+use super::sweep::{StudyResult, collect};
 
 /// Where a replicated study is.
 #[derive(Debug, Clone, Copy, PartialEq)]

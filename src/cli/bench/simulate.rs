@@ -1,7 +1,7 @@
 //! `locogear bench simulate`: real-time factor of the default scenario on one core for runs of
 //! several durations, DOFs, time per step, peak memory, and where the time goes.
 
-use locogear::simulate::run::run_locomotive_into;
+use locogear::simulate::standalone::run_locomotive_into;
 use locogear::simulate::{DiscardChannels, Scenario, build_locomotive};
 
 use super::median;

@@ -7,7 +7,7 @@ use serde::Serialize;
 
 use super::channels::{ChannelSink, Channels, sample_row};
 use super::scenario::{Model, Scenario, ValidatedScenario};
-use super::system::{VehicleTrackCore, MonolithicLocomotive, SimError};
+use super::assembly::{VehicleTrackCore, MonolithicLocomotive, SimError};
 use super::track_model::TrackModel;
 use super::zhai_track::ZhaiTrack;
 use crate::InputError;
