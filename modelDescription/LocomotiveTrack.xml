@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LocomotiveTrack" guid="{51aaa1f5-50a5-5c20-022d-352dc464ce44}" description="Bo-Bo locomotive on Zhai's ballasted track with rail irregularity; the four traction drives are external (drive[k] connectors)" version="0.1.0" license="MIT" generationTool="locogear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LocomotiveTrack" guid="{90e94935-623c-7a88-8bb9-c6d62525f8ac}" description="Bo-Bo locomotive on Zhai's ballasted track with rail irregularity; the four traction drives are external (drive[k] connectors)" version="0.1.0" license="MIT" generationTool="locogear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LocomotiveTrack" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -13,6 +13,7 @@
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
@@ -39,10 +40,10 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.0001"/>
   <ModelVariables>
     <ScalarVariable name="speed" valueReference="1" description="Initial speed (default 27.78 m/s = 100 km/h)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0.2777777777777778" max="111.11111111111111" start="27.77777777777778"/>
+      <Real unit="m/s" displayUnit="km/h" min="0.2777777777777778" max="111.11111111111111" start="27.77777777777778"/>
     </ScalarVariable>
     <ScalarVariable name="traction.target_speed" valueReference="2" description="Target speed of the speed controller (default 27.78 m/s = 100 km/h)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0.0" max="111.11111111111111" start="27.77777777777778"/>
+      <Real unit="m/s" displayUnit="km/h" min="0.0" max="111.11111111111111" start="27.77777777777778"/>
     </ScalarVariable>
     <ScalarVariable name="traction.train_resistance" valueReference="3" description="Resistance of the trailing train at the coupler (default 69.12 kN: 40 % of 4 x 1.2 MW at 100 km/h)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" max="1000000.0" start="69120.0"/>
@@ -125,7 +126,7 @@
     <ScalarVariable name="motor[1].acc_x" valueReference="133" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_rail[1].normal_force" valueReference="134" description="Wheel-rail force on the wheelset (both wheels)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_rail[1].wheel_load" valueReference="134" description="Wheel-rail force on the wheelset (both wheels)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="wheel_rail[1].creep_force" valueReference="135" description="Wheel-rail force on the wheelset (both wheels)" causality="output" variability="continuous" initial="calculated">
@@ -191,7 +192,7 @@
     <ScalarVariable name="motor[2].acc_x" valueReference="233" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_rail[2].normal_force" valueReference="234" description="Wheel-rail force on the wheelset (both wheels)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_rail[2].wheel_load" valueReference="234" description="Wheel-rail force on the wheelset (both wheels)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="wheel_rail[2].creep_force" valueReference="235" description="Wheel-rail force on the wheelset (both wheels)" causality="output" variability="continuous" initial="calculated">
@@ -257,7 +258,7 @@
     <ScalarVariable name="motor[3].acc_x" valueReference="333" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_rail[3].normal_force" valueReference="334" description="Wheel-rail force on the wheelset (both wheels)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_rail[3].wheel_load" valueReference="334" description="Wheel-rail force on the wheelset (both wheels)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="wheel_rail[3].creep_force" valueReference="335" description="Wheel-rail force on the wheelset (both wheels)" causality="output" variability="continuous" initial="calculated">
@@ -323,7 +324,7 @@
     <ScalarVariable name="motor[4].acc_x" valueReference="433" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_rail[4].normal_force" valueReference="434" description="Wheel-rail force on the wheelset (both wheels)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_rail[4].wheel_load" valueReference="434" description="Wheel-rail force on the wheelset (both wheels)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="wheel_rail[4].creep_force" valueReference="435" description="Wheel-rail force on the wheelset (both wheels)" causality="output" variability="continuous" initial="calculated">
@@ -351,7 +352,7 @@
       <Real unit="rad/s2"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle.speed" valueReference="1030" description="Car body speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle.position" valueReference="1031" description="Car body position along the track" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>

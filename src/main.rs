@@ -32,6 +32,8 @@ enum Command {
     Simulate(cli::simulate::Args),
     /// Crack-propagation study: indicators against crack size, ranking, figures, report.
     Study(cli::study::Args),
+    /// Time signals and spectra in Hz of a response CSV, mesh frequency and sidebands marked.
+    Plot(cli::plot::Args),
     /// One drive unit natively (the GearTransmission model) with prescribed gear rotation.
     Drive(cli::drive::Args),
 }
@@ -48,6 +50,7 @@ fn main() -> ExitCode {
         Command::Study(args) => cli::study::run(args),
         Command::Drive(args) => cli::drive::run(args),
         Command::Cosim(args) => cli::cosim::run(args),
+        Command::Plot(args) => cli::plot::run(args),
     };
     cli::exit_code(result)
 }

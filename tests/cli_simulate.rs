@@ -35,7 +35,7 @@ fn a_short_run_writes_the_channels_with_units_and_the_summary() {
         "bogie[2].acc_pitch [rad/s2]",
         "wheelset[4].acc_z [m/s2]",
         "motor[1].acc_z [m/s2]",
-        "wheel_rail[3].normal_force [N]",
+        "wheel_rail[3].wheel_load [N]",
         "wheel_rail[1].creep_force [N]",
         "drive[1].mesh_force [N]",
         "drive[2].mesh_stiffness [N/m]",
@@ -76,7 +76,8 @@ fn a_short_run_writes_the_channels_with_units_and_the_summary() {
         "step_s",
         "dofs",
         "highest_circular_frequency_rad_s",
-        "static_wheel_loads_n",
+        "static_axle_loads_n",
+        "static_wheel_loads_q_n",
         "initial_motor_torque_nm",
         "channels",
     ] {
@@ -127,4 +128,62 @@ fn bad_scenarios_exit_2_and_name_the_field() {
     let r = locogear(&["simulate", "--config", unknown.to_str().unwrap()]);
     assert_eq!(r.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&r.stderr).contains("rail_colour"));
+}
+
+#[test]
+fn channels_select_the_columns_and_numbers_are_short_and_exact() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    let r = locogear(&[
+        "simulate",
+        "--duration",
+        "0.02",
+        "--sample-rate",
+        "1000",
+        "--channels",
+        "motor[*].acc_z,axlebox[1].acc_z,drive[1].dte",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let csv = std::fs::read_to_string(out.join("responses.csv")).unwrap();
+    let mut lines = csv.lines();
+    // In recording order, each once; the alias writes its channel.
+    assert_eq!(
+        lines.next().unwrap(),
+        "time [s],wheelset[1].acc_z [m/s2],motor[1].acc_z [m/s2],drive[1].dte [m],\
+         motor[2].acc_z [m/s2],motor[3].acc_z [m/s2],motor[4].acc_z [m/s2]"
+    );
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 21);
+    for row in &rows {
+        for cell in row.split(',') {
+            // Shortest round-trip text: at most 24 characters (sign, 17 digits, point,
+            // exponent), and the text is the canonical one of the value it parses to.
+            let x: f64 = cell.parse().unwrap();
+            assert!(cell.len() <= 24, "{cell}");
+            assert_eq!(locogear::simulate::channels::number_text(x), cell);
+        }
+    }
+    // The DTE is tiny (metres): written in scientific form, not as 0.0000000...
+    assert!(
+        rows[5].split(',').nth(3).unwrap().contains('e'),
+        "{}",
+        rows[5]
+    );
+    let r = locogear(&[
+        "simulate",
+        "--duration",
+        "0.02",
+        "--channels",
+        "motor[1].acc_y",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(r.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(
+        err.contains("motor[1].acc_y") && err.contains("wheelset[1].acc_z"),
+        "{err}"
+    );
 }

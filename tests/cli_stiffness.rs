@@ -91,7 +91,7 @@ fn csv_and_png_are_written() {
     let mut lines = text.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "pinion_angle [rad],stiffness [N/m],pairs_in_contact [-]"
+        "pinion_angle [rad],healthy_stiffness [N/m],cracked_stiffness [N/m],pairs_in_contact [-]"
     );
     let rows: Vec<Vec<f64>> = lines
         .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
@@ -108,11 +108,17 @@ fn csv_and_png_are_written() {
         ..TableParams::default()
     };
     let t = TvmsTable::build(&GearPairParams::default(), &crack, &tp).unwrap();
+    let h = TvmsTable::healthy(&GearPairParams::default(), &tp).unwrap();
+    // Shortest round-trip numbers: the CSV gives back the tables' values exactly.
     for (i, r) in rows.iter().enumerate() {
-        assert!((r[0] - t.angle(i)).abs() < 1e-8);
-        assert!((r[1] - t.values()[i]).abs() <= 1e-6 * t.values()[i]);
-        assert_eq!(r[2] as u8, t.pairs_at_points()[i]);
+        assert_eq!(r[0], t.angle(i));
+        assert_eq!(r[1], h.values()[i]);
+        assert_eq!(r[2], t.values()[i]);
+        assert_eq!(r[3] as u8, t.pairs_at_points()[i]);
     }
+    // The crack lowers the stiffness somewhere and raises it nowhere.
+    assert!(rows.iter().any(|r| r[2] < r[1]));
+    assert!(rows.iter().all(|r| r[2] <= r[1]));
     assert_eq!(&std::fs::read(&png).unwrap()[1..4], b"PNG");
 }
 

@@ -45,18 +45,20 @@ fn rides_through_a_start_with_all_inputs_zero() {
     let mut h = Harness::<LocomotiveTrack>::new().unwrap();
     assert_eq!(h.initialize(0.0), fmi2OK, "{:?}", h.log());
     // The outputs at the start are those of the initial state (wheels loaded).
-    let (_, p0) = h.get_real(&[vr("wheel_rail[4].normal_force")]);
+    // Wheel load Q: half the axle load of about 219 kN.
+    let (_, p0) = h.get_real(&[vr("wheel_rail[4].wheel_load")]);
     assert!(
-        (1.5e5..3e5).contains(&p0[0]),
-        "initial normal force {}",
+        (0.75e5..1.5e5).contains(&p0[0]),
+        "initial wheel load {}",
         p0[0]
     );
     let rows = run(&mut h, 0.0, 50, 1e-3);
     assert!(rows.iter().flatten().all(|x| x.is_finite()));
-    let (_, v) = h.get_real(&[vr("vehicle.speed"), vr("wheel_rail[1].normal_force")]);
-    // Still running at about 100 km/h, the wheels on the rail (axle load about 219 kN).
+    let (_, v) = h.get_real(&[vr("vehicle.speed"), vr("wheel_rail[1].wheel_load")]);
+    // Still running at about 100 km/h, the wheels on the rail (axle load about 219 kN, wheel
+    // load Q about 110 kN).
     assert!((v[0] - 100.0 / 3.6).abs() < 0.05, "speed {}", v[0]);
-    assert!((1.5e5..3e5).contains(&v[1]), "normal force {}", v[1]);
+    assert!((0.75e5..1.5e5).contains(&v[1]), "wheel load {}", v[1]);
     // The motor torque command carries the train: 69.12 kN x R / (4 z2/z1) = 2070 N.m.
     let (_, t) = h.get_real(&[vr("drive[1].motor_torque")]);
     let expected = 69_120.0 * 0.625 / (4.0 * 120.0 / 23.0);
@@ -188,7 +190,7 @@ fn runs_past_2_km_on_the_moving_window_without_discard() {
     let (_, end) = h.get_real(&[
         vr("vehicle.position"),
         vr("vehicle.speed"),
-        vr("wheel_rail[4].normal_force"),
+        vr("wheel_rail[4].wheel_load"),
     ]);
     println!(
         "car body from {:.2} m to {:.2} m at {:.2} m/s",
@@ -206,7 +208,7 @@ fn runs_past_2_km_on_the_moving_window_without_discard() {
         end[0] - x0[0]
     );
     assert!((end[1] - v).abs() < 0.5, "speed {}", end[1]);
-    assert!((1.0e5..4e5).contains(&end[2]), "normal force {}", end[2]);
+    assert!((0.5e5..2e5).contains(&end[2]), "wheel load {}", end[2]);
     let mut other = Harness::<LocomotiveTrack>::new().unwrap();
     assert_eq!(other.setup(0.0, None), fmi2OK);
     assert_eq!(other.enter_init(), fmi2OK);

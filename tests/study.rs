@@ -111,6 +111,66 @@ fn is_png(path: &Path) -> bool {
     std::fs::read(path).is_ok_and(|b| b.starts_with(b"\x89PNG\r\n\x1a\n"))
 }
 
+/// `--keep-responses`: each case's responses (study channels and tachometer) are kept, and
+/// their numbers round-trip, so analysing them again gives the study's indicators exactly.
+fn kept_responses_reproduce_the_indicators(out: &Path) {
+    let (_, rows) = csv_rows(&out.join("indicators.csv"));
+    let (units_header, units) = csv_rows(&out.join("indicators_units.csv"));
+    assert_eq!(units_header, ["column", "unit", "description"]);
+    let unit_of = |c: &str| units.iter().find(|r| r[0] == c).map(|r| r[1].clone());
+    assert_eq!(unit_of("rms").as_deref(), Some("m/s2"));
+    assert_eq!(unit_of("fm4").as_deref(), Some("-"));
+    assert_eq!(unit_of("frequency_center").as_deref(), Some("order"));
+    assert_eq!(unit_of("shaft_frequency [Hz]").as_deref(), Some("Hz"));
+    let (header, _) = csv_rows(&out.join("indicators.csv"));
+    for column in &header {
+        assert!(unit_of(column).is_some(), "no unit for {column}");
+    }
+    for case in 0..2 {
+        let path = out.join(format!("responses/case_{case}/responses.csv"));
+        let (names, data) = csv_rows(&path);
+        assert_eq!(
+            names,
+            [
+                "time [s]",
+                "wheelset[1].acc_z [m/s2]",
+                "wheelset[1].acc_x [m/s2]",
+                "motor[1].acc_z [m/s2]",
+                "motor[1].acc_x [m/s2]",
+                "drive[1].pinion_angle [rad]"
+            ]
+        );
+        // 0.6 s at the study's 10 kHz, both ends included.
+        assert_eq!(data.len(), 6001);
+        let column =
+            |i: usize| -> Vec<f64> { data.iter().map(|r| r[i].parse().unwrap()).collect() };
+        let (time, motor, angle) = (column(0), column(3), column(5));
+        let first = time.partition_point(|&t| t < 0.1);
+        let n = time.len();
+        let dt = (time[n - 1] - time[first]) / (n - 1 - first) as f64;
+        let mut cfg = locogear::signal::AnalysisConfig::default();
+        cfg.derived.teeth = 23;
+        let a =
+            locogear::signal::analyze_angle(&motor[first..], &angle[first..], dt, &cfg).unwrap();
+        let row = rows
+            .iter()
+            .find(|r| r[0] == case.to_string() && r[4] == "motor[1].acc_z")
+            .unwrap();
+        let fm4_column = header.iter().position(|h| h == "fm4").unwrap();
+        let m8a_column = header.iter().position(|h| h == "m8a").unwrap();
+        assert_eq!(
+            row[fm4_column].parse::<f64>().unwrap(),
+            a.indicators.fm4,
+            "case {case}"
+        );
+        assert_eq!(
+            row[m8a_column].parse::<f64>().unwrap(),
+            a.indicators.m8a,
+            "case {case}"
+        );
+    }
+}
+
 #[test]
 fn study_command_writes_tables_figures_and_report() {
     let dir = tempfile::tempdir().unwrap();
@@ -130,6 +190,7 @@ fn study_command_writes_tables_figures_and_report() {
             "1",
             "--chain",
             "off",
+            "--keep-responses",
             "--out",
         ])
         .arg(&out)
@@ -141,6 +202,7 @@ fn study_command_writes_tables_figures_and_report() {
         stdout.contains("2 cases") && stdout.contains("2 jobs"),
         "{stdout}"
     );
+    kept_responses_reproduce_the_indicators(&out);
     assert!(stdout.contains("wall time"), "{stdout}");
     let (header, rows) = csv_rows(&out.join("indicators.csv"));
     assert_eq!(

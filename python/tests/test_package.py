@@ -82,10 +82,12 @@ def test_mesh_stiffness_equals_cli(cli, tmp_path):
     with open(tmp_path / "k.csv") as f:
         rows = list(csv.reader(f))[1:]
     assert len(rows) == len(k["angle_rad"]) == 23 * 64
-    for row, a, s, p in zip(rows, k["angle_rad"], k["cracked_n_m"], k["pairs_in_contact"]):
-        assert row[0] == f"{a:.9f}"
-        assert float(row[1]) == float(f"{s:.6e}")
-        assert int(row[2]) == p
+    # Columns: angle, healthy, cracked, pairs; shortest round-trip numbers, so exactly equal.
+    for row, a, h, s, p in zip(rows, k["angle_rad"], k["healthy_n_m"], k["cracked_n_m"], k["pairs_in_contact"]):
+        assert float(row[0]) == a
+        assert float(row[1]) == h
+        assert float(row[2]) == s
+        assert int(row[3]) == p
 
 
 def test_simulate_and_analyze_equal_cli(cli, tmp_path):

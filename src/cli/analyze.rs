@@ -36,7 +36,8 @@ pub struct Args {
     /// Response CSV written by a simulation (e.g. DIR/responses.csv).
     #[arg(long = "in", value_name = "CSV")]
     pub input: PathBuf,
-    /// Channel to analyse, e.g. `motor[1].acc_z`.
+    /// Channel to analyse, e.g. `motor[1].acc_z` (or an alias: `axlebox[1].acc_z` for
+    /// `wheelset[1].acc_z`).
     #[arg(long)]
     pub channel: String,
     /// Shaft whose angle is the tachometer and whose teeth set the mesh order.
@@ -51,8 +52,8 @@ pub struct Args {
     /// Angle points per revolution (a power of two, 8 to 65536).
     #[arg(long, default_value_t = locogear::signal::asa::DEFAULT_POINTS_PER_REV)]
     pub points_per_rev: usize,
-    /// Output directory (created if needed).
-    #[arg(long, value_name = "DIR")]
+    /// Output directory (created if needed; every command's default is `<command>-out`).
+    #[arg(long, value_name = "DIR", default_value = "analyze-out")]
     pub out: PathBuf,
 }
 
@@ -108,6 +109,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     write_json(&args.out.join("indicators.json"), &summary)?;
     write_csv(&args.out.join("indicators.csv"), &summary)?;
+    write_units_csv(&args.out.join("indicators_units.csv"), &summary.unit)?;
     write_plots(&args.out, &summary, &analysis)?;
     println!(
         "{}: {} revolutions at {:.2} Hz, FM4 {:.3}, M6A {:.3}, M8A {:.3}, NA4 {:.3} -> {}",
@@ -149,7 +151,7 @@ struct Channels {
 }
 
 /// Splits a header cell `name [unit]` into name and unit (unit empty when absent).
-fn split_header(cell: &str) -> (String, String) {
+pub(crate) fn split_header(cell: &str) -> (String, String) {
     let cell = cell.trim();
     match (cell.rfind('['), cell.ends_with(']')) {
         (Some(i), true) => (
@@ -180,7 +182,10 @@ fn read_channels(path: &Path, channel: &str, tacho: &str) -> anyhow::Result<Chan
         .into());
     }
     let column = |name: &str| {
-        headers.iter().position(|(n, _)| n == name).ok_or_else(|| {
+        // The name as written, else the channel it is an alias of (`axlebox[1].acc_z`).
+        let canonical = locogear::simulate::channels::canonical_channel_name(name);
+        let find = |wanted: &str| headers.iter().position(|(n, _)| n == wanted);
+        find(name).or_else(|| find(&canonical)).ok_or_else(|| {
             let available: Vec<&str> = headers[1..].iter().map(|(n, _)| n.as_str()).collect();
             BadInput(format!(
                 "{}: no channel `{name}`; available channels: {}",
@@ -274,6 +279,31 @@ fn write_csv(path: &Path, s: &Summary) -> anyhow::Result<()> {
     ];
     row.extend(named.iter().map(|(_, v)| format!("{v:e}")));
     w.write_record(&row)?;
+    w.flush()?;
+    Ok(())
+}
+
+/// `indicators_units.csv`: `column, unit, description` of every column of `indicators.csv`.
+fn write_units_csv(path: &Path, signal_unit: &str) -> anyhow::Result<()> {
+    let mut w =
+        csv::Writer::from_path(path).with_context(|| format!("writing {}", path.display()))?;
+    w.write_record(["column", "unit", "description"])?;
+    for row in [
+        ["channel", "-", "analysed channel"],
+        ["shaft", "-", "tachometer shaft: pinion or gear"],
+        ["drive", "-", "drive unit of the tachometer"],
+        ["teeth", "-", "teeth on the shaft's gear: the mesh order"],
+        [
+            "revolutions",
+            "-",
+            "shaft revolutions in the synchronous average",
+        ],
+    ] {
+        w.write_record(row)?;
+    }
+    for row in locogear::signal::indicators::indicator_unit_rows(signal_unit) {
+        w.write_record(&row)?;
+    }
     w.flush()?;
     Ok(())
 }

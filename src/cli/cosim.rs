@@ -15,6 +15,7 @@ use locogear::cosim::{
     ComponentIo, CosimControl, CosimError, CosimOptions, run_cosim_recording_io, run_cosim_with,
 };
 use locogear::master::{Algorithm, Value};
+use locogear::simulate::channels::push_number;
 
 /// The system package in the repository, written by tools/build-fmus.
 const SYSTEM_SSP: &str = "systems/locomotive.ssp";
@@ -52,8 +53,12 @@ pub struct Args {
     /// Output sample rate (Hz) of responses.csv.
     #[arg(long, default_value_t = 5000.0)]
     sample_rate: f64,
-    /// Output folder for responses.csv and summary.json.
-    #[arg(long, default_value = "out/cosim")]
+    /// Channels written to responses.csv, comma separated: names, aliases or globs, as for
+    /// `locogear simulate --channels`. Default: every channel.
+    #[arg(long, value_name = "NAMES", value_delimiter = ',')]
+    channels: Vec<String>,
+    /// Output folder for responses.csv and summary.json (every command's default is `<command>-out`).
+    #[arg(long, value_name = "DIR", default_value = "cosim-out")]
     out: PathBuf,
     /// Also write, per component, `<name>.inputs.csv` (connected inputs as set before the step
     /// starting at each communication point), `<name>.outputs.csv` (outputs at each point) and
@@ -200,12 +205,17 @@ fn write_series_csv(
         write!(w, ",{name}")?;
     }
     writeln!(w)?;
-    for (i, t) in time_s.iter().enumerate() {
-        write!(w, "{t}")?;
+    let mut line = String::new();
+    for (i, &t) in time_s.iter().enumerate() {
+        // Shortest round-trip numbers, as responses.csv (the fmpy replay compares them exactly).
+        line.clear();
+        push_number(&mut line, t);
         for (_, values) in columns {
-            write!(w, ",{}", values[i])?;
+            line.push(',');
+            push_number(&mut line, values[i]);
         }
-        writeln!(w)?;
+        line.push('\n');
+        w.write_all(line.as_bytes())?;
     }
     w.flush()?;
     Ok(())
@@ -268,6 +278,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             args.algorithm
         ))
     })?;
+    let columns = crate::cli::simulate::selected_columns(&args.channels)?;
     // Installed before anything is unpacked, so that no folder can outlive a signal.
     let interrupt = Interrupt::install()?;
     let system = system_package(args.ssp.as_deref())?;
@@ -310,16 +321,17 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("cannot create {}", args.out.display()))?;
-    write_channels_csv(&args.out.join("responses.csv"), &result.channels)?;
-    let mut summary = serde_json::to_value(&result.summary)?;
+    write_channels_csv(
+        &args.out.join("responses.csv"),
+        &result.channels.select(&columns),
+    )?;
+    // The same shape as `locogear simulate`'s summary.json: the scenario, then the run.
+    let mut summary = serde_json::json!({
+        "scenario": result.scenario,
+        "run": result.summary,
+    });
     if args.compare {
-        let mut scenario = options.scenario.clone();
-        scenario.duration_s = args.stop;
-        scenario.sample_rate_hz = args.sample_rate;
-        if let Some(mm) = args.crack_depth {
-            scenario.crack.depth_mm = mm;
-        }
-        let standalone = locogear::simulate::run_scenario(&scenario, &mut |_| {})?;
+        let standalone = locogear::simulate::run_scenario(&result.scenario, &mut |_| {})?;
         let compared = locogear::cosim::compare_channels(
             &result.channels,
             &standalone.channels,

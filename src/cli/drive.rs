@@ -17,6 +17,7 @@ use locogear::fmus::gear_transmission::{
     GearTransmission, OUTPUT_NAMES, OUTPUT_UNITS, VR_CRACK_DEPTH, VR_GEAR_ANGLE, VR_GEAR_FORCE_X,
     VR_GEAR_SPEED, VR_MESH_FORCE, VR_MOTOR_TORQUE, VR_POINTS_PER_MESH, VR_SLICES, to_fmu,
 };
+use locogear::simulate::channels::number_text;
 
 /// Arguments of `locogear drive`.
 #[derive(Debug, clap::Args)]
@@ -27,7 +28,8 @@ pub struct Args {
     /// Communication step [s] (the internal step is the FMU's `internal_step`, 2e-5 s).
     #[arg(long, default_value_t = 1e-3, allow_hyphen_values = true)]
     pub step: f64,
-    /// Gear (wheelset) speed [rad/s]; 44.4 rad/s is about 100 km/h on 0.625 m wheels.
+    /// Gear (wheelset) speed [rad/s]; 44.4 rad/s is about 100 km/h on wheels of 0.625 m rolling
+    /// radius (1.25 m diameter).
     #[arg(long, default_value_t = 44.4, allow_hyphen_values = true)]
     pub gear_speed: f64,
     /// Motor torque [N.m].
@@ -149,9 +151,9 @@ fn write_csv(path: &PathBuf, rows: &[(f64, Vec<f64>)]) -> anyhow::Result<()> {
         .collect();
     writeln!(w, "{}", header.join(","))?;
     for (t, values) in rows {
-        // `{}` prints the shortest text that reads back to the same f64.
-        let line: Vec<String> = std::iter::once(t.to_string())
-            .chain(values.iter().map(f64::to_string))
+        // The shortest text that reads back to the same f64, in scientific form when tiny or huge.
+        let line: Vec<String> = std::iter::once(number_text(*t))
+            .chain(values.iter().copied().map(number_text))
             .collect();
         writeln!(w, "{}", line.join(","))?;
     }

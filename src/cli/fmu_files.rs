@@ -40,7 +40,7 @@ pub enum FmuCommand {
     /// tools/build-fmus).
     List,
     /// Write the locomotive system package (SystemStructure.ssd + LocomotiveTrack.fmu +
-    /// GearTransmission.fmu) from the built FMUs, with a crack on drive 1.
+    /// GearTransmission.fmu) from the built FMUs; drive 1 healthy unless --crack-depth is given.
     System {
         /// Folder holding LocomotiveTrack.fmu and GearTransmission.fmu.
         #[arg(long, default_value = "target/fmu")]
@@ -48,14 +48,16 @@ pub enum FmuCommand {
         /// The package to write.
         #[arg(long, default_value = "systems/locomotive.ssp")]
         out: PathBuf,
-        /// Crack depth on drive 1's pinion (mm) in the package's parameter set.
+        /// Crack depth on drive 1's pinion (mm) in the package's parameter set (default 0: healthy).
         #[arg(long, default_value_t = DEFAULT_SYSTEM_CRACK_MM)]
         crack_depth: f64,
     },
 }
 
-/// Crack depth (mm) of drive 1 in the shipped system: the `locogear stiffness` demo crack.
-pub const DEFAULT_SYSTEM_CRACK_MM: f64 = 5.0;
+/// Crack depth (mm) of drive 1 in the shipped system: healthy, as `locogear simulate` and
+/// `locogear cosim` default to (issue 14: one default crack for both solvers); pass
+/// `--crack-depth` here or to `cosim` for a cracked drive 1.
+pub const DEFAULT_SYSTEM_CRACK_MM: f64 = 0.0;
 
 /// Arguments of `locogear fmu`.
 #[derive(clap::Args, Debug)]

@@ -10,6 +10,7 @@ pub mod fmu_files;
 pub mod fmu_info;
 pub mod interrupt;
 pub mod limits;
+pub mod plot;
 pub mod simulate;
 pub mod stiffness;
 pub mod study;

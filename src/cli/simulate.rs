@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
+use locogear::simulate::channels::SelectedChannels;
 use locogear::simulate::{
     ChannelSink, Channels, CsvChannelWriter, Scenario, SimError, run_scenario_into,
 };
@@ -39,9 +40,29 @@ pub struct Args {
     /// Output sample rate (Hz).
     #[arg(long, value_name = "HZ", allow_hyphen_values = true)]
     sample_rate: Option<f64>,
-    /// Output folder for responses.csv and summary.json.
+    /// Channels written to responses.csv, comma separated: names (`motor[1].acc_z`), aliases
+    /// (`axlebox[1].acc_z` for `wheelset[1].acc_z`) or globs with `*` and `?` (`'motor[*].acc_z'`);
+    /// a name that matches nothing is refused with the list of valid ones. Default: every channel.
+    #[arg(long, value_name = "NAMES", value_delimiter = ',')]
+    channels: Vec<String>,
+    /// Output folder for responses.csv and summary.json (every command's default is `<command>-out`).
     #[arg(long, value_name = "DIR", default_value = "simulate-out")]
     out: PathBuf,
+}
+
+/// The column indices (into [`locogear::simulate::channels::channel_specs`]) that `--channels`
+/// selects, all without it.
+pub fn selected_columns(patterns: &[String]) -> anyhow::Result<Vec<usize>> {
+    let names: Vec<String> = locogear::simulate::channels::channel_specs()
+        .into_iter()
+        .map(|(n, _)| n)
+        .collect();
+    if patterns.is_empty() {
+        return Ok((0..names.len()).collect());
+    }
+    Ok(locogear::simulate::channels::select_channels(
+        &names, patterns,
+    )?)
 }
 
 /// The scenario of the file (or the defaults) with the flags applied.
@@ -91,6 +112,7 @@ fn sim_error(e: SimError) -> anyhow::Error {
 /// Run the command.
 pub fn run(args: Args) -> anyhow::Result<()> {
     let s = scenario(&args)?;
+    let columns = selected_columns(&args.channels)?;
     let bar = if std::io::stderr().is_terminal() {
         let bar = ProgressBar::new(1000);
         bar.set_style(
@@ -107,6 +129,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let path = args.out.join("responses.csv");
     let mut sink = LazyCsv {
         path: path.clone(),
+        columns,
         writer: None,
     };
     let result = run_scenario_into(
@@ -139,10 +162,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// A `responses.csv` created at the first row.
+/// A `responses.csv` of the channels `columns`, created at the first row.
 struct LazyCsv {
     path: PathBuf,
-    writer: Option<CsvChannelWriter<std::fs::File>>,
+    columns: Vec<usize>,
+    writer: Option<SelectedChannels<CsvChannelWriter<std::fs::File>>>,
 }
 
 impl ChannelSink for LazyCsv {
@@ -152,7 +176,13 @@ impl ChannelSink for LazyCsv {
                 std::fs::create_dir_all(dir)?;
             }
             let file = std::fs::File::create(&self.path)?;
-            self.writer = Some(CsvChannelWriter::with_all_channels(file)?);
+            let specs = locogear::simulate::channels::channel_specs();
+            let names: Vec<String> = self.columns.iter().map(|&c| specs[c].0.clone()).collect();
+            let units: Vec<&str> = self.columns.iter().map(|&c| specs[c].1).collect();
+            self.writer = Some(SelectedChannels::new(
+                CsvChannelWriter::new(file, &names, &units)?,
+                self.columns.clone(),
+            ));
         }
         match &mut self.writer {
             Some(w) => w.push(t, row),

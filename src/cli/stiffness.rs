@@ -66,7 +66,7 @@ pub struct Args {
     /// Table points per mesh period (4 to 100000, and pinion teeth x points at most 10000000).
     #[arg(long, value_name = "N")]
     pub points: Option<usize>,
-    /// Write the cracked table as CSV (pinion angle, stiffness, pairs in contact).
+    /// Write the table as CSV: pinion angle, healthy and cracked stiffness, pairs in contact.
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,
     /// Draw healthy vs cracked TVMS (cracked tooth's engagement and whole revolution) as PNG.
@@ -188,23 +188,31 @@ fn load_config(args: &Args) -> anyhow::Result<StiffnessConfig> {
     Ok(config)
 }
 
-fn write_csv(path: &Path, table: &TvmsTable) -> anyhow::Result<()> {
+/// Columns of `stiffness --out`: one row per table point, the healthy and the cracked table side
+/// by side (same angles), numbers as their shortest round-trip text.
+pub const CSV_COLUMNS: [&str; 4] = [
+    "pinion_angle [rad]",
+    "healthy_stiffness [N/m]",
+    "cracked_stiffness [N/m]",
+    "pairs_in_contact [-]",
+];
+
+fn write_csv(path: &Path, healthy: &TvmsTable, cracked: &TvmsTable) -> anyhow::Result<()> {
+    use locogear::simulate::channels::number_text;
     let mut w = csv::Writer::from_path(path)
         .with_context(|| format!("cannot create {}", path.display()))?;
-    w.write_record([
-        "pinion_angle [rad]",
-        "stiffness [N/m]",
-        "pairs_in_contact [-]",
-    ])?;
-    for (i, (k, pairs)) in table
+    w.write_record(CSV_COLUMNS)?;
+    for (i, ((k_h, k_c), pairs)) in healthy
         .values()
         .iter()
-        .zip(table.pairs_at_points())
+        .zip(cracked.values())
+        .zip(cracked.pairs_at_points())
         .enumerate()
     {
         w.write_record([
-            format!("{:.9}", table.angle(i)),
-            format!("{k:.6e}"),
+            number_text(cracked.angle(i)),
+            number_text(*k_h),
+            number_text(*k_c),
             pairs.to_string(),
         ])?;
     }
@@ -260,7 +268,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     let text = args.format == Format::Text;
     if let Some(path) = &args.out {
-        write_csv(path, &cracked)?;
+        write_csv(path, &healthy, &cracked)?;
         if text {
             println!("wrote {}", path.display());
         }

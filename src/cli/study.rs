@@ -115,7 +115,12 @@ pub struct Args {
     /// DIR/width (overrides --scenario, --cases, --replicas).
     #[arg(long, value_enum, value_name = "paper")]
     pub preset: Option<Preset>,
-    /// Output folder.
+    /// Keep each case's simulated responses (replica 0: the study channels and the tachometer)
+    /// as DIR/responses/case_<i>/responses.csv, for `locogear analyze` and `locogear plot`;
+    /// 3 s at the 50 kHz recording rate of the measurement chain is about 15 MB per case.
+    #[arg(long)]
+    pub keep_responses: bool,
+    /// Output folder (every command's default is `<command>-out`).
     #[arg(long, value_name = "DIR", default_value = "study-out")]
     pub out: PathBuf,
 }
@@ -210,7 +215,15 @@ pub fn plan(args: &Args) -> anyhow::Result<Vec<(StudyConfig, PathBuf)>> {
                 })
                 .collect()
         }
+    }
+    .into_iter()
+    .map(|(mut c, dir)| {
+        if args.keep_responses {
+            c.keep_responses = Some(dir.join("responses"));
+        }
+        (c, dir)
     })
+    .collect())
 }
 
 /// Bad input (settings, unavailable solver) keeps exit code 2.

@@ -101,6 +101,11 @@ pub struct CosimResult {
     pub timings: Timings,
     /// Figures for `summary.json`.
     pub summary: CosimSummary,
+    /// The scenario the run stands for, as `locogear simulate` would write it in its
+    /// `summary.json`: [`CosimOptions::scenario`] with the stop time as duration, the output
+    /// rate, and drive 1's crack depth as the FMU ran it (the package's parameter set, or
+    /// [`CosimOptions::crack_depth_mm`]).
+    pub scenario: Scenario,
 }
 
 /// Figures of a co-simulation run.
@@ -473,10 +478,28 @@ fn run(
         master_share: result.timings.master_share(),
         channels: main_channel_stats(&channels),
     };
+    let depth_var = VarRef::new(drive_name(1), gt::parameter_name(gt::VR_CRACK_DEPTH));
+    let crack_depth_m = system
+        .start_values()
+        .iter()
+        .rev()
+        .find(|(var, _)| *var == depth_var)
+        .map_or(0.0, |(_, value)| match value {
+            Value::Real(x) => *x,
+            _ => 0.0,
+        });
+    let mut scenario = Scenario {
+        duration_s: options.stop_s,
+        sample_rate_hz: options.sample_rate_hz,
+        ..options.scenario.clone()
+    };
+    // The FMU's crack depth is in m (`crack.depth`), the scenario's in mm.
+    scenario.crack.depth_mm = crack_depth_m / gt::to_fmu(gt::VR_CRACK_DEPTH, 1.0);
     let result = CosimResult {
         channels,
         timings: result.timings,
         summary,
+        scenario,
     };
     Ok((result, io))
 }

@@ -36,7 +36,12 @@ fn row(r: &ResolvedVariable) -> String {
         escape(&v.name),
         v.vr,
         v.causality.name(),
-        v.unit.as_deref().map(escape).unwrap_or_default(),
+        match (&v.unit, &v.display_unit, v.declared_type) {
+            (Some(u), Some(d), _) => format!("{} (shown in {})", escape(u), escape(d)),
+            (Some(u), None, _) => escape(u),
+            (None, _, Some(t)) => format!("Enumeration {}", escape(t.name)),
+            (None, _, None) => String::new(),
+        },
         start_text(&r.start),
         range,
         escape(&v.description)
@@ -75,7 +80,9 @@ FMU states can be stored, restored and serialised.</p>
 <table border="1">
 <tr><th>name</th><th>value reference</th><th>causality</th><th>unit</th><th>default</th><th>range</th><th>description</th></tr>
 {rows}</table>
-<h2>Running it with fmpy</h2>
+<h2>A smoke run with fmpy</h2>
+<p>Every input at its start value (a drive at rest reads zeros: the example with inputs above, if
+the model has one, shows its dynamics):</p>
 <pre>
 from fmpy import simulate_fmu
 result = simulate_fmu('{id}.fmu', stop_time={stop}, output_interval={step}{example})

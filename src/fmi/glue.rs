@@ -143,7 +143,9 @@ fn variable<M: FmuModel>(
         .find(vr)
         .ok_or_else(|| format!("unknown value reference {vr}"))?;
     let v = &inst.vars[i];
-    if v.var.kind != kind {
+    // Enumerations travel through the Integer functions (FMI 2.0.5 section 2.1.7).
+    let integer_like = kind == VarType::Integer && v.var.kind == VarType::Enumeration;
+    if v.var.kind != kind && !integer_like {
         return Err(format!(
             "variable {} (value reference {vr}) is {}, not {}",
             v.var.name,
@@ -378,7 +380,7 @@ fn check_ranges<M: FmuModel>(inst: &Instance<M>) -> Result<(), ModelError> {
         let x = match v.kind {
             // Through the instance: the layer's own parameters are Reals too.
             VarType::Real => inst.get_real(v.vr)?,
-            VarType::Integer if v.min.is_some() || v.max.is_some() => {
+            VarType::Integer | VarType::Enumeration if v.min.is_some() || v.max.is_some() => {
                 f64::from(inst.model.get_integer(v.vr)?)
             }
             _ => continue,

@@ -41,6 +41,11 @@ struct Root {
         skip_serializing_if = "UnitDefinitions::is_empty"
     )]
     units: UnitDefinitions,
+    #[serde(
+        rename = "TypeDefinitions",
+        skip_serializing_if = "TypeDefinitions::is_empty"
+    )]
+    types: TypeDefinitions,
     #[serde(rename = "LogCategories")]
     log_categories: LogCategories,
     #[serde(rename = "DefaultExperiment")]
@@ -93,6 +98,55 @@ struct Unit {
     name: String,
     #[serde(rename = "BaseUnit")]
     base: BaseUnitXml,
+    #[serde(rename = "DisplayUnit", skip_serializing_if = "Vec::is_empty")]
+    display: Vec<DisplayUnitXml>,
+}
+
+/// `<DisplayUnit name factor>`: value_display = factor * value_unit.
+#[derive(Serialize)]
+struct DisplayUnitXml {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@factor")]
+    factor: String,
+}
+
+#[derive(Serialize)]
+struct TypeDefinitions {
+    #[serde(rename = "SimpleType")]
+    types: Vec<SimpleTypeXml>,
+}
+
+impl TypeDefinitions {
+    fn is_empty(&self) -> bool {
+        self.types.is_empty()
+    }
+}
+
+#[derive(Serialize)]
+struct SimpleTypeXml {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@description")]
+    description: &'static str,
+    #[serde(rename = "Enumeration")]
+    enumeration: EnumerationXml,
+}
+
+#[derive(Serialize)]
+struct EnumerationXml {
+    #[serde(rename = "Item")]
+    items: Vec<ItemXml>,
+}
+
+#[derive(Serialize)]
+struct ItemXml {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@value")]
+    value: i32,
+    #[serde(rename = "@description")]
+    description: &'static str,
 }
 
 /// BaseUnit with zero exponents and a unit factor omitted (their schema defaults).
@@ -170,6 +224,7 @@ struct ScalarVariable {
 enum TypeXml {
     Real(RealXml),
     Integer(IntegerXml),
+    Enumeration(EnumerationVarXml),
     Boolean(StartOnly),
     String(StartOnly),
 }
@@ -178,6 +233,20 @@ enum TypeXml {
 struct RealXml {
     #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
     unit: Option<String>,
+    #[serde(rename = "@displayUnit", skip_serializing_if = "Option::is_none")]
+    display_unit: Option<String>,
+    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
+    min: Option<String>,
+    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
+    max: Option<String>,
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    start: Option<String>,
+}
+
+#[derive(Serialize)]
+struct EnumerationVarXml {
+    #[serde(rename = "@declaredType")]
+    declared_type: &'static str,
     #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
     min: Option<String>,
     #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
@@ -245,6 +314,16 @@ pub enum DescriptionError {
 
 fn unit_definitions(vars: &[ResolvedVariable]) -> Result<UnitDefinitions, DescriptionError> {
     let mut units = BTreeMap::new();
+    // Display units per unit, each once, in name order.
+    let mut displays: BTreeMap<String, BTreeMap<String, f64>> = BTreeMap::new();
+    for r in vars {
+        if let (Some(u), Some(d)) = (&r.var.unit, &r.var.display_unit) {
+            // Checked by `variables::resolve`.
+            if let Some(f) = super::units::display_factor(u, d) {
+                displays.entry(u.clone()).or_default().insert(d.clone(), f);
+            }
+        }
+    }
     for r in vars {
         let Some(u) = &r.var.unit else { continue };
         let b = base_unit(u).ok_or_else(|| DescriptionError::UnknownUnit {
@@ -270,7 +349,21 @@ fn unit_definitions(vars: &[ResolvedVariable]) -> Result<UnitDefinitions, Descri
     Ok(UnitDefinitions {
         units: units
             .into_iter()
-            .map(|(name, base)| Unit { name, base })
+            .map(|(name, base)| Unit {
+                display: displays
+                    .get(&name)
+                    .map(|d| {
+                        d.iter()
+                            .map(|(n, f)| DisplayUnitXml {
+                                name: n.clone(),
+                                factor: xs_double_text(*f),
+                            })
+                            .collect()
+                    })
+                    .unwrap_or_default(),
+                name,
+                base,
+            })
             .collect(),
     })
 }
@@ -281,12 +374,19 @@ fn scalar_variable(r: &ResolvedVariable) -> ScalarVariable {
     let value = match v.kind {
         VarType::Real => TypeXml::Real(RealXml {
             unit: v.unit.clone(),
+            display_unit: v.display_unit.clone(),
             min: v.min.map(xs_double_text),
             max: v.max.map(xs_double_text),
             start,
         }),
-        // Enumeration is refused by the table check (no type definitions are written).
-        VarType::Integer | VarType::Enumeration => TypeXml::Integer(IntegerXml {
+        VarType::Enumeration => TypeXml::Enumeration(EnumerationVarXml {
+            // An Enumeration has its type (checked by `variables::resolve`).
+            declared_type: v.declared_type.map_or("", |t| t.name),
+            min: v.min.map(|x| (x as i64).to_string()),
+            max: v.max.map(|x| (x as i64).to_string()),
+            start,
+        }),
+        VarType::Integer => TypeXml::Integer(IntegerXml {
             // Integer limits are whole numbers (checked by `variables::resolve`).
             min: v.min.map(|x| (x as i64).to_string()),
             max: v.max.map(|x| (x as i64).to_string()),
@@ -303,6 +403,34 @@ fn scalar_variable(r: &ResolvedVariable) -> ScalarVariable {
         variability: v.variability.name(),
         initial: v.initial.map(|i| i.name()),
         value,
+    }
+}
+
+/// The Enumeration types the variables declare, each once, in name order.
+fn type_definitions(vars: &[ResolvedVariable]) -> TypeDefinitions {
+    let mut types = BTreeMap::new();
+    for t in vars.iter().filter_map(|r| r.var.declared_type) {
+        types.insert(t.name, t);
+    }
+    TypeDefinitions {
+        types: types
+            .into_values()
+            .map(|t| SimpleTypeXml {
+                name: t.name,
+                description: t.description,
+                enumeration: EnumerationXml {
+                    items: t
+                        .items
+                        .iter()
+                        .map(|i| ItemXml {
+                            name: i.name,
+                            value: i.value,
+                            description: i.description,
+                        })
+                        .collect(),
+                },
+            })
+            .collect(),
     }
 }
 
@@ -378,6 +506,7 @@ pub fn model_description<M: FmuModel>() -> Result<String, DescriptionError> {
             directional_derivative: false,
         },
         units: unit_definitions(&vars)?,
+        types: type_definitions(&vars),
         log_categories: LogCategories {
             categories: Category::ALL
                 .iter()

@@ -104,10 +104,26 @@ impl<P> Parameter<P> {
             v = v.of_type(VarType::Integer);
         } else if !self.unit.is_empty() {
             v = v.unit(self.unit);
+            if let Some(d) = self.display_unit() {
+                v = v.display_unit(d);
+            }
         }
         v.min = self.min;
         v.max = self.max;
         v
+    }
+
+    /// The unit a tool shows this Real parameter in: the library's unit (mm, deg, GPa, %), and
+    /// km/h for a speed and deg for any angle (the modelDescription's `displayUnit`).
+    pub fn display_unit(&self) -> Option<&'static str> {
+        match (self.scale, self.unit) {
+            (Scale::MilliToSi, "m") => Some("mm"),
+            (Scale::DegreesToRadians | Scale::One, "rad") => Some("deg"),
+            (Scale::GigaToSi, "Pa") => Some("GPa"),
+            (Scale::PercentToFraction, "1") => Some("%"),
+            (Scale::One, "m/s") => Some("km/h"),
+            _ => None,
+        }
     }
 
     /// The FMU value, as f64 (an Integer converted exactly).

@@ -125,9 +125,43 @@ pub fn base_unit(unit: &str) -> Option<BaseUnit> {
     Some(out)
 }
 
+/// The display units the FMUs declare, `(unit, display unit, factor)` with
+/// `value_display = factor * value_unit` (FMI 2.0.5 section 2.2.2, `DisplayUnit`: offset 0): the
+/// units engineers read the SI values in (the library's own units, docs/architecture.md
+/// section 3).
+pub const DISPLAY_UNITS: [(&str, &str, f64); 6] = [
+    ("m", "mm", 1e3),
+    ("rad", "deg", 180.0 / std::f64::consts::PI),
+    ("m/s", "km/h", 3.6),
+    ("Pa", "GPa", 1e-9),
+    ("1", "%", 100.0),
+    ("rad/s", "rpm", 60.0 / (2.0 * std::f64::consts::PI)),
+];
+
+/// The factor from `unit` to its display unit `display` ([`DISPLAY_UNITS`]), if declared.
+pub fn display_factor(unit: &str, display: &str) -> Option<f64> {
+    DISPLAY_UNITS
+        .iter()
+        .find(|(u, d, _)| *u == unit && *d == display)
+        .map(|(_, _, f)| *f)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn display_units_convert_as_their_names_say() {
+        // 5 mm crack depth, 45 deg crack angle, 100 km/h: the library's units of the same values.
+        assert_eq!(display_factor("m", "mm").unwrap() * 0.005, 5.0);
+        assert!(
+            (display_factor("rad", "deg").unwrap() * std::f64::consts::FRAC_PI_4 - 45.0).abs()
+                < 1e-12
+        );
+        assert!((display_factor("m/s", "km/h").unwrap() * (100.0 / 3.6) - 100.0).abs() < 1e-12);
+        assert!((display_factor("Pa", "GPa").unwrap() * 206e9 - 206.0).abs() < 1e-12);
+        assert_eq!(display_factor("m", "km"), None);
+    }
 
     #[test]
     fn derived_units_reduce_to_si_exponents() {

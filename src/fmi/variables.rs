@@ -21,6 +21,30 @@ pub enum Dependencies {
     Only(Vec<String>),
 }
 
+/// One item of an [`EnumerationType`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct EnumerationItem {
+    /// Item name, e.g. `parabolic`.
+    pub name: &'static str,
+    /// Its Integer value (what fmi2GetInteger / fmi2SetInteger carry).
+    pub value: i32,
+    /// One-line description.
+    pub description: &'static str,
+}
+
+/// An Enumeration type of the modelDescription's `TypeDefinitions` (FMI 2.0.5 section 2.2.3):
+/// the variables that declare it are Enumeration variables, read and written with the Integer
+/// functions, whose values are the items'.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct EnumerationType {
+    /// Type name (the variables' `declaredType`), e.g. `CrackProfile`.
+    pub name: &'static str,
+    /// One-line description.
+    pub description: &'static str,
+    /// The items, in increasing value.
+    pub items: &'static [EnumerationItem],
+}
+
 /// One scalar variable of the table.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Variable {
@@ -38,6 +62,12 @@ pub struct Variable {
     pub initial: Option<Initial>,
     /// Unit (Real only), spelled as in [`crate::fmi::units`], e.g. `N.m`, `m/s2`.
     pub unit: Option<String>,
+    /// Unit a tool shows the value in (Real with a unit only; a pair known to
+    /// [`crate::fmi::units::display_factor`], e.g. `mm` for `m`, `deg` for `rad`, `km/h` for
+    /// `m/s`): the modelDescription's `displayUnit` and `DisplayUnit`.
+    pub display_unit: Option<String>,
+    /// The Enumeration type of an Enumeration variable.
+    pub declared_type: Option<&'static EnumerationType>,
     /// Lower limit (Real or Integer, a whole number for an Integer); parameters are checked
     /// against it when initialisation ends.
     pub min: Option<f64>,
@@ -61,6 +91,8 @@ impl Variable {
             variability: var,
             initial: None,
             unit: None,
+            display_unit: None,
+            declared_type: None,
             min: None,
             max: None,
             description: String::new(),
@@ -133,6 +165,21 @@ impl Variable {
     /// Set the unit.
     pub fn unit(mut self, unit: &str) -> Self {
         self.unit = Some(unit.to_string());
+        self
+    }
+
+    /// Set the display unit (see [`Variable::display_unit`]).
+    pub fn display_unit(mut self, unit: &str) -> Self {
+        self.display_unit = Some(unit.to_string());
+        self
+    }
+
+    /// Make it an Enumeration variable of type `t` (range: its smallest to its largest item).
+    pub fn enumeration(mut self, t: &'static EnumerationType) -> Self {
+        self = self.of_type(VarType::Enumeration);
+        self.declared_type = Some(t);
+        self.min = t.items.iter().map(|i| f64::from(i.value)).reduce(f64::min);
+        self.max = t.items.iter().map(|i| f64::from(i.value)).reduce(f64::max);
         self
     }
 
@@ -268,18 +315,47 @@ fn check_variable(v: &Variable) -> Result<(), String> {
     }
     check_combination(v.causality, v.variability, v.initial).map_err(named)?;
     check_type(v.kind, v.causality, v.variability).map_err(named)?;
-    if v.kind == VarType::Enumeration {
-        return Err(format!(
-            "{}: Enumeration variables need a type definition, which this exporter does not write",
-            v.name
-        ));
+    match (v.kind, v.declared_type) {
+        (VarType::Enumeration, None) => {
+            return Err(format!(
+                "{}: an Enumeration variable needs its type (Variable::enumeration)",
+                v.name
+            ));
+        }
+        (VarType::Enumeration, Some(t)) if t.items.is_empty() => {
+            return Err(format!(
+                "{}: Enumeration type {} has no items",
+                v.name, t.name
+            ));
+        }
+        (VarType::Enumeration, _) | (_, None) => {}
+        (_, Some(t)) => {
+            return Err(format!(
+                "{}: declares Enumeration type {} but is not an Enumeration",
+                v.name, t.name
+            ));
+        }
     }
     if v.kind != VarType::Real && v.unit.is_some() {
         return Err(format!("{}: a unit is for Real variables", v.name));
     }
+    if let Some(d) = &v.display_unit {
+        let known = v
+            .unit
+            .as_deref()
+            .and_then(|u| super::units::display_factor(u, d))
+            .is_some();
+        if !known {
+            return Err(format!(
+                "{}: display unit {d} is not a known display unit of unit {:?}",
+                v.name, v.unit
+            ));
+        }
+    }
     let whole =
         |x: Option<f64>| x.is_none_or(|x| x.fract() == 0.0 && x.abs() <= f64::from(i32::MAX));
-    if v.kind == VarType::Integer && !(whole(v.min) && whole(v.max)) {
+    if matches!(v.kind, VarType::Integer | VarType::Enumeration) && !(whole(v.min) && whole(v.max))
+    {
         return Err(format!(
             "{}: an Integer range must be whole numbers",
             v.name

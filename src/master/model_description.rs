@@ -95,6 +95,40 @@ pub struct UnitDefinition {
     pub name: String,
     /// Exponents of kg, m, s, A, K, mol, cd, rad, then factor and offset.
     pub base_unit: Option<BaseUnit>,
+    /// Its `<DisplayUnit>`s.
+    pub display_units: Vec<DisplayUnit>,
+}
+
+/// `<DisplayUnit name factor offset>` of a unit: value_display = factor * value_unit + offset.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DisplayUnit {
+    /// Name, as a variable's `displayUnit` gives it.
+    pub name: String,
+    /// factor (default 1)
+    pub factor: f64,
+    /// offset (default 0)
+    pub offset: f64,
+}
+
+/// One `<SimpleType>` of `<TypeDefinitions>` that is an Enumeration, with its items.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EnumerationType {
+    /// Type name (a variable's `declaredType`).
+    pub name: String,
+    /// description
+    pub description: Option<String>,
+    /// Items `(name, value, description)`, in file order.
+    pub items: Vec<(String, i32, Option<String>)>,
+}
+
+impl EnumerationType {
+    /// The name of the item with `value`.
+    pub fn item_name(&self, value: i32) -> Option<&str> {
+        self.items
+            .iter()
+            .find(|(_, v, _)| *v == value)
+            .map(|(n, _, _)| n.as_str())
+    }
 }
 
 /// `<BaseUnit>`: value_SI = factor * value + offset, in kg^kg m^m s^s A^A K^K mol^mol cd^cd rad^rad.
@@ -131,6 +165,8 @@ pub struct ScalarVariable {
     pub unit: Option<String>,
     /// declaredType, when given
     pub declared_type: Option<String>,
+    /// displayUnit (Real only), when given
+    pub display_unit: Option<String>,
 }
 
 /// One `<Unknown>` of the ModelStructure: a 1-based index into ModelVariables and its dependencies.
@@ -174,6 +210,8 @@ pub struct ModelDescription {
     pub log_categories: Vec<LogCategory>,
     /// UnitDefinitions
     pub unit_definitions: Vec<UnitDefinition>,
+    /// The Enumeration types of TypeDefinitions (other simple types are not kept).
+    pub enumeration_types: Vec<EnumerationType>,
     /// ModelVariables, in file order.
     pub variables: Vec<ScalarVariable>,
     /// ModelStructure
@@ -184,6 +222,11 @@ impl ModelDescription {
     /// The variable called `name`.
     pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
         self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// The Enumeration type named `name`.
+    pub fn enumeration_type(&self, name: &str) -> Option<&EnumerationType> {
+        self.enumeration_types.iter().find(|t| t.name == name)
     }
 
     /// Parse the text of a modelDescription.xml.
@@ -294,8 +337,11 @@ struct Parser {
     default_experiment: Option<DefaultExperiment>,
     log_categories: Vec<LogCategory>,
     units: Vec<UnitDefinition>,
+    enumerations: Vec<EnumerationType>,
     variables: Vec<ScalarVariable>,
     pending: Option<PendingVariable>,
+    /// Name and description of the SimpleType being read.
+    simple_type: Option<(String, Option<String>)>,
     structure: ModelStructure,
 }
 
@@ -354,7 +400,48 @@ impl Parser {
             ("UnitDefinitions", "Unit") => self.units.push(UnitDefinition {
                 name: required(&attrs, "Unit", "name")?,
                 base_unit: None,
+                display_units: Vec::new(),
             }),
+            ("Unit", "DisplayUnit") => {
+                let display = DisplayUnit {
+                    name: required(&attrs, "DisplayUnit", "name")?,
+                    factor: number(&attrs, "DisplayUnit", "factor")?.unwrap_or(1.0),
+                    offset: number(&attrs, "DisplayUnit", "offset")?.unwrap_or(0.0),
+                };
+                if let Some(unit) = self.units.last_mut() {
+                    unit.display_units.push(display);
+                }
+            }
+            ("TypeDefinitions", "SimpleType") => {
+                self.simple_type = Some((
+                    required(&attrs, "SimpleType", "name")?,
+                    attrs.get("description").cloned(),
+                ))
+            }
+            ("SimpleType", "Enumeration") => {
+                if let Some((name, description)) = self.simple_type.clone() {
+                    self.enumerations.push(EnumerationType {
+                        name,
+                        description,
+                        items: Vec::new(),
+                    });
+                }
+            }
+            ("Enumeration", "Item") => {
+                let value = number(&attrs, "Item", "value")?.ok_or_else(|| {
+                    ModelDescriptionError::Missing {
+                        what: "attribute value of Item".into(),
+                    }
+                })?;
+                let item = (
+                    required(&attrs, "Item", "name")?,
+                    value,
+                    attrs.get("description").cloned(),
+                );
+                if let Some(t) = self.enumerations.last_mut() {
+                    t.items.push(item);
+                }
+            }
             ("Unit", "BaseUnit") => {
                 if let Some(unit) = self.units.last_mut() {
                     unit.base_unit = Some(base_unit(&attrs)?);
@@ -434,6 +521,7 @@ impl Parser {
             default_experiment: self.default_experiment,
             log_categories: self.log_categories,
             unit_definitions: self.units,
+            enumeration_types: self.enumerations,
             variables: self.variables,
             model_structure: self.structure,
         };
@@ -568,6 +656,7 @@ fn scalar_variable(
         start,
         unit: type_attrs.get("unit").cloned(),
         declared_type: type_attrs.get("declaredType").cloned(),
+        display_unit: type_attrs.get("displayUnit").cloned(),
         name,
     })
 }
@@ -659,5 +748,47 @@ mod tests {
              a C identifier (ASCII letters, digits and '_', not starting with a digit): FMI 2.0 uses \
              it as the binary's file name and its functions' prefix"
         );
+    }
+
+    #[test]
+    fn reads_enumeration_types_and_display_units() {
+        let xml = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="M" guid="{1}">
+  <CoSimulation modelIdentifier="m"/>
+  <UnitDefinitions><Unit name="m"><BaseUnit m="1"/><DisplayUnit name="mm" factor="1000"/></Unit></UnitDefinitions>
+  <TypeDefinitions><SimpleType name="Profile" description="shape"><Enumeration>
+    <Item name="uniform" value="0" description="flat"/><Item name="parabolic" value="1"/>
+  </Enumeration></SimpleType></TypeDefinitions>
+  <ModelVariables>
+    <ScalarVariable name="depth" valueReference="1" causality="parameter" variability="fixed" initial="exact"><Real unit="m" displayUnit="mm" start="0.005"/></ScalarVariable>
+    <ScalarVariable name="profile" valueReference="2" causality="parameter" variability="fixed" initial="exact"><Enumeration declaredType="Profile" start="1"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure/>
+</fmiModelDescription>"#;
+        let md = ModelDescription::parse(xml).unwrap();
+        let depth = md.variable("depth").unwrap();
+        assert_eq!(depth.display_unit.as_deref(), Some("mm"));
+        let m = &md.unit_definitions[0];
+        assert_eq!(
+            m.display_units,
+            vec![DisplayUnit {
+                name: "mm".into(),
+                factor: 1000.0,
+                offset: 0.0
+            }]
+        );
+        let profile = md.variable("profile").unwrap();
+        assert_eq!(profile.var_type, VarType::Enumeration);
+        assert_eq!(profile.start, Some(Value::Integer(1)));
+        let t = md
+            .enumeration_type(profile.declared_type.as_deref().unwrap())
+            .unwrap();
+        assert_eq!(t.description.as_deref(), Some("shape"));
+        assert_eq!(t.item_name(1), Some("parabolic"));
+        assert_eq!(
+            t.items[0],
+            ("uniform".to_string(), 0, Some("flat".to_string()))
+        );
+        assert_eq!(t.item_name(2), None);
     }
 }

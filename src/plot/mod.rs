@@ -7,6 +7,7 @@
 use std::path::Path;
 use std::sync::Once;
 
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
 /// The embedded font (Bitstream Vera licence, see assets/fonts/LICENSE-DejaVu.txt).
@@ -25,6 +26,19 @@ const PALETTE: [RGBColor; 7] = [
     RGBColor(0, 0, 0),
 ];
 
+/// How a series is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SeriesStyle {
+    /// A line through the points (the default).
+    #[default]
+    Line,
+    /// A line with a marker at every point: results computed at a few cases.
+    LineWithMarkers,
+    /// Thin dashed vertical lines over the whole y range at the x of every point (its y is
+    /// ignored): marked frequencies or orders.
+    VerticalMarks,
+}
+
 /// One curve: a label for the legend and its (x, y) points.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Series {
@@ -32,6 +46,8 @@ pub struct Series {
     pub label: String,
     /// Points in drawing order.
     pub points: Vec<(f64, f64)>,
+    /// How it is drawn.
+    pub style: SeriesStyle,
 }
 
 impl Series {
@@ -40,6 +56,7 @@ impl Series {
         Self {
             label: label.into(),
             points,
+            style: SeriesStyle::Line,
         }
     }
 
@@ -47,6 +64,68 @@ impl Series {
     pub fn from_xy(label: impl Into<String>, x: &[f64], y: &[f64]) -> Self {
         Self::new(label, x.iter().copied().zip(y.iter().copied()).collect())
     }
+
+    /// Vertical marks at `xs` ([`SeriesStyle::VerticalMarks`]).
+    pub fn vertical_marks(label: impl Into<String>, xs: &[f64]) -> Self {
+        Self {
+            style: SeriesStyle::VerticalMarks,
+            ..Self::new(label, xs.iter().map(|&x| (x, f64::NAN)).collect())
+        }
+    }
+
+    /// The same series drawn with a marker at every point.
+    pub fn with_markers(mut self) -> Self {
+        self.style = SeriesStyle::LineWithMarkers;
+        self
+    }
+}
+
+/// Amplitudes in dB re `reference`, `20 log10(a / reference)`, never below `floor_db` (zero and
+/// negative amplitudes give the floor): the scale of the study's order spectra and of `locogear
+/// plot`'s spectra in Hz.
+pub fn amplitude_db(amplitudes: &[f64], reference: f64, floor_db: f64) -> Vec<f64> {
+    let reference = reference.max(f64::MIN_POSITIVE);
+    amplitudes
+        .iter()
+        .map(|&a| {
+            let db = 20.0 * (a / reference).log10();
+            if db.is_nan() {
+                floor_db
+            } else {
+                db.max(floor_db)
+            }
+        })
+        .collect()
+}
+
+/// The mesh harmonics `k f_mesh` (k = 1..=`harmonics`) and their sidebands
+/// `k f_mesh +- j f_shaft` (j = 1..=`sidebands`) up to `f_max`, in the unit of the arguments (Hz
+/// or orders): `(harmonics, sidebands)`, each ascending. The frequencies a cracked tooth
+/// modulates (docs/model.md section 11).
+pub fn mesh_marks(
+    f_mesh: f64,
+    f_shaft: f64,
+    harmonics: usize,
+    sidebands: usize,
+    f_max: f64,
+) -> (Vec<f64>, Vec<f64>) {
+    let mut mesh = Vec::new();
+    let mut side = Vec::new();
+    for k in 1..=harmonics {
+        let centre = k as f64 * f_mesh;
+        if centre <= f_max {
+            mesh.push(centre);
+        }
+        for j in 1..=sidebands {
+            for f in [centre - j as f64 * f_shaft, centre + j as f64 * f_shaft] {
+                if f > 0.0 && f <= f_max {
+                    side.push(f);
+                }
+            }
+        }
+    }
+    side.sort_by(f64::total_cmp);
+    (mesh, side)
 }
 
 /// One chart of a figure: title, axis labels (with units) and its series.
@@ -237,16 +316,95 @@ fn decimate_min_max(points: &[(f64, f64)], x_range: (f64, f64), buckets: usize) 
     out
 }
 
-/// Axis tick text: plain decimals for moderate magnitudes, scientific notation otherwise.
-fn tick_label(v: f64) -> String {
-    let a = v.abs();
-    if a == 0.0 {
-        "0".to_string()
-    } else if (1e-2..1e5).contains(&a) {
-        let text = format!("{v:.4}");
-        text.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        format!("{v:.3e}")
+/// How the ticks of one axis are written: values scaled by a power of 1000 (whose SI prefix
+/// joins the axis unit, e.g. N/m -> GN/m) with as many decimals as the axis span needs, and
+/// values within a rounding error of zero written as `0` (no `-5.551e-17` ticks).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AxisFormat {
+    /// Power of ten the values are divided by (a multiple of 3).
+    pub exponent: i32,
+    /// Decimals written after scaling.
+    pub decimals: usize,
+    /// Scaled values smaller than this in magnitude are written as 0.
+    zero_below: f64,
+}
+
+impl AxisFormat {
+    /// The format of an axis from `lo` to `hi`.
+    pub fn for_range(lo: f64, hi: f64) -> Self {
+        let largest = lo.abs().max(hi.abs());
+        let exponent = if largest > 0.0 && largest.is_finite() {
+            // Plain values in [0.01, 1e5); else scale so that the largest tick lies in [1, 1000).
+            if (1e-2..1e5).contains(&largest) {
+                0
+            } else {
+                3 * (largest.log10() / 3.0).floor() as i32
+            }
+        } else {
+            0
+        };
+        let scale = 10f64.powi(exponent);
+        let span = ((hi - lo) / scale).abs();
+        // Ticks are about a tenth of the span apart: one significant digit more than that.
+        let decimals = if span > 0.0 && span.is_finite() {
+            (2 - span.log10().floor() as i32).clamp(0, 9) as usize
+        } else {
+            3
+        };
+        Self {
+            exponent,
+            decimals,
+            zero_below: 1e-9 * span.max(f64::MIN_POSITIVE),
+        }
+    }
+
+    /// The tick text of `v`.
+    pub fn tick(&self, v: f64) -> String {
+        let x = v / 10f64.powi(self.exponent);
+        if x.abs() < self.zero_below {
+            return "0".to_string();
+        }
+        let text = format!("{x:.*}", self.decimals);
+        let text = if text.contains('.') {
+            text.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            text
+        };
+        if text == "-0" { "0".to_string() } else { text }
+    }
+
+    /// `label` with the scale in its unit: `mesh stiffness [N/m]` -> `mesh stiffness [GN/m]`
+    /// for an SI prefix that fits the unit, else `... [-] (x 1e9)`.
+    pub fn axis_label(&self, label: &str) -> String {
+        if self.exponent == 0 {
+            return label.to_string();
+        }
+        let prefix = match self.exponent {
+            12 => Some("T"),
+            9 => Some("G"),
+            6 => Some("M"),
+            3 => Some("k"),
+            -3 => Some("m"),
+            -6 => Some("µ"),
+            -9 => Some("n"),
+            -12 => Some("p"),
+            _ => None,
+        };
+        // Units that take an SI prefix: start with a letter, and not dimensionless or a ratio.
+        let takes_prefix = |unit: &str| {
+            unit.chars().next().is_some_and(|c| c.is_ascii_alphabetic())
+                && !["dB", "deg", "order", "rev"]
+                    .iter()
+                    .any(|u| unit.starts_with(u))
+                && !unit.contains(' ')
+        };
+        if let (Some(open), true, Some(p)) = (label.rfind('['), label.ends_with(']'), prefix) {
+            let unit = &label[open + 1..label.len() - 1];
+            if takes_prefix(unit) {
+                return format!("{}[{p}{unit}]", &label[..open]);
+            }
+        }
+        format!("{label} (x 1e{})", self.exponent)
     }
 }
 
@@ -255,11 +413,13 @@ enum DrawFailure {
     Backend(String),
 }
 
-/// Axis range of all finite points of a panel, padded so that flat curves stay visible.
+/// Axis range of all finite points of a panel (vertical marks do not widen it), padded so that
+/// flat curves stay visible.
 fn data_range(panel: &Panel) -> Option<((f64, f64), (f64, f64))> {
     let finite = panel
         .series
         .iter()
+        .filter(|s| s.style != SeriesStyle::VerticalMarks)
         .flat_map(|s| s.points.iter())
         .filter(|(x, y)| x.is_finite() && y.is_finite());
     let mut range: Option<((f64, f64), (f64, f64))> = None;
@@ -285,46 +445,147 @@ fn data_range(panel: &Panel) -> Option<((f64, f64), (f64, f64))> {
     })
 }
 
+/// Line width \[px\] and opacity of line series `index` of a panel with `lines` line series:
+/// with two or more, the first (the reference, e.g. the healthy case) is a wide translucent band
+/// under the others, so that a later curve that coincides with it over most of the range (the
+/// cracked case) does not hide it. A lone curve is 1 px wide (dense signals stay crisp).
+fn line_look(index: usize, lines: usize) -> (u32, f64) {
+    if lines > 1 && index == 0 {
+        (6, 0.4)
+    } else if lines > 1 {
+        (2, 1.0)
+    } else {
+        (1, 1.0)
+    }
+}
+
+/// Legend font size \[px\] and line pitch \[px\].
+const LEGEND_FONT_PX: u32 = 14;
+const LEGEND_PITCH_PX: i32 = 22;
+/// Length of a legend's line sample \[px\].
+const LEGEND_SAMPLE_PX: i32 = 26;
+
 fn draw_panel(
     panel: &Panel,
     area: &DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>,
 ) -> Result<(), DrawFailure> {
     let be = |e: &dyn std::fmt::Display| DrawFailure::Backend(e.to_string());
     let ((x0, x1), (y0, y1)) = data_range(panel).ok_or(DrawFailure::NoData)?;
-    let mut chart = ChartBuilder::on(area)
+    let (fx, fy) = (AxisFormat::for_range(x0, x1), AxisFormat::for_range(y0, y1));
+    // The legend goes in a column right of the chart, outside the data.
+    let font = (FONT_FAMILY, f64::from(LEGEND_FONT_PX))
+        .into_font()
+        .color(&BLACK);
+    let mut text_w = 0;
+    for s in panel.series.iter().filter(|s| !s.label.is_empty()) {
+        let (w, _) = area
+            .estimate_text_size(&s.label, &font)
+            .map_err(|e| be(&e))?;
+        text_w = text_w.max(w);
+    }
+    let width = area.dim_in_pixel().0;
+    let legend_w = if text_w == 0 {
+        0
+    } else {
+        (text_w + LEGEND_SAMPLE_PX as u32 + 24).min(width * 2 / 5)
+    };
+    let (chart_area, legend_area) = area.split_horizontally(width - legend_w);
+    let mut chart = ChartBuilder::on(&chart_area)
         .caption(&panel.title, (FONT_FAMILY, 20))
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(80)
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(|e| be(&e))?;
+    let (x_desc, y_desc) = (fx.axis_label(&panel.x_label), fy.axis_label(&panel.y_label));
     chart
         .configure_mesh()
-        .x_desc(&panel.x_label)
-        .y_desc(&panel.y_label)
+        .x_desc(&x_desc)
+        .y_desc(&y_desc)
         .label_style((FONT_FAMILY, 14))
-        .y_label_formatter(&|v| tick_label(*v))
+        .x_label_formatter(&|v| fx.tick(*v))
+        .y_label_formatter(&|v| fy.tick(*v))
         .draw()
         .map_err(|e| be(&e))?;
-    let buckets = (area.dim_in_pixel().0 / PIXELS_PER_BUCKET).max(1) as usize;
+    let buckets = (chart.plotting_area().dim_in_pixel().0 / PIXELS_PER_BUCKET).max(1) as usize;
+    let lines = panel
+        .series
+        .iter()
+        .filter(|s| s.style != SeriesStyle::VerticalMarks)
+        .count();
+    let mut legend = Vec::new();
+    let mut line_index = 0;
     for (i, series) in panel.series.iter().enumerate() {
         let colour = PALETTE[i % PALETTE.len()];
-        let points = decimate_min_max(&series.points, (x0, x1), buckets);
-        chart
-            .draw_series(LineSeries::new(points, colour.stroke_width(2)))
-            .map_err(|e| be(&e))?
-            .label(series.label.clone())
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
-            });
+        match series.style {
+            SeriesStyle::VerticalMarks => {
+                let style = colour.mix(0.8).stroke_width(1);
+                for &(x, _) in series.points.iter().filter(|(x, _)| (x0..=x1).contains(x)) {
+                    chart
+                        .draw_series(DashedLineSeries::new([(x, y0), (x, y1)], 6, 4, style))
+                        .map_err(|e| be(&e))?;
+                }
+                legend.push((series.label.as_str(), style, true, false));
+            }
+            SeriesStyle::Line | SeriesStyle::LineWithMarkers => {
+                let (w, alpha) = line_look(line_index, lines);
+                line_index += 1;
+                let style = colour.mix(alpha).stroke_width(w);
+                let points = decimate_min_max(&series.points, (x0, x1), buckets);
+                if w > 1 {
+                    // One path per segment: a wide polyline grows miter spikes far out of the
+                    // chart where a dense curve turns sharply.
+                    chart
+                        .draw_series(
+                            points
+                                .windows(2)
+                                .map(|p| PathElement::new(vec![p[0], p[1]], style)),
+                        )
+                        .map_err(|e| be(&e))?;
+                } else {
+                    chart
+                        .draw_series(LineSeries::new(points, style))
+                        .map_err(|e| be(&e))?;
+                }
+                let markers = series.style == SeriesStyle::LineWithMarkers;
+                if markers {
+                    let finite = series
+                        .points
+                        .iter()
+                        .copied()
+                        .filter(|(x, y)| x.is_finite() && y.is_finite());
+                    chart
+                        .draw_series(finite.map(|p| Circle::new(p, 4, colour.filled())))
+                        .map_err(|e| be(&e))?;
+                }
+                legend.push((series.label.as_str(), style, false, markers));
+            }
+        }
     }
-    chart
-        .configure_series_labels()
-        .label_font((FONT_FAMILY, 14))
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(|e| be(&e))?;
+    // The legend column: a line sample (dashed for marks, with a dot for markers) and the label.
+    for (j, (label, style, dashed, markers)) in
+        legend.iter().filter(|(l, ..)| !l.is_empty()).enumerate()
+    {
+        let y = 40 + LEGEND_PITCH_PX * j as i32;
+        let (a, b) = (6, 6 + LEGEND_SAMPLE_PX);
+        if *dashed {
+            legend_area
+                .draw(&DashedPathElement::new(vec![(a, y), (b, y)], 5, 3, *style))
+                .map_err(|e| be(&e))?;
+        } else {
+            legend_area
+                .draw(&PathElement::new(vec![(a, y), (b, y)], *style))
+                .map_err(|e| be(&e))?;
+        }
+        if *markers {
+            legend_area
+                .draw(&Circle::new(((a + b) / 2, y), 4, style.color.filled()))
+                .map_err(|e| be(&e))?;
+        }
+        legend_area
+            .draw_text(label, &font, (b + 8, y - 8))
+            .map_err(|e| be(&e))?;
+    }
     Ok(())
 }
 
@@ -381,12 +642,63 @@ mod tests {
     }
 
     #[test]
-    fn tick_labels_are_plain_for_moderate_values() {
-        assert_eq!(tick_label(1.25), "1.25");
-        assert_eq!(tick_label(0.0), "0");
-        assert_eq!(tick_label(-40.0), "-40");
-        assert_eq!(tick_label(2.0642e9), "2.064e9");
-        assert_eq!(tick_label(1.5e-4), "1.500e-4");
+    fn ticks_are_engineering_values_with_the_prefix_in_the_unit() {
+        // A stiffness axis of 1.9e9..2.4e9 N/m: ticks in GN/m, not "2.400e9".
+        let f = AxisFormat::for_range(1.9e9, 2.4e9);
+        assert_eq!(f.exponent, 9);
+        assert_eq!(f.tick(2.4e9), "2.4");
+        assert_eq!(f.tick(2.05e9), "2.05");
+        assert_eq!(
+            f.axis_label("mesh stiffness [N/m]"),
+            "mesh stiffness [GN/m]"
+        );
+        // A symmetric axis: a tick at a rounding error of zero is written 0.
+        let f = AxisFormat::for_range(-1.0, 1.0);
+        assert_eq!(f.exponent, 0);
+        assert_eq!(f.tick(-5.551e-17), "0");
+        assert_eq!(f.tick(-0.25), "-0.25");
+        assert_eq!(f.tick(0.0), "0");
+        assert_eq!(f.axis_label("y [-]"), "y [-]");
+        // Moderate values stay plain; small ones take a prefix or a factor.
+        let f = AxisFormat::for_range(-100.0, 10.0);
+        assert_eq!((f.exponent, f.tick(-40.0)), (0, "-40".to_string()));
+        let f = AxisFormat::for_range(0.0, 1.5e-4);
+        assert_eq!(f.exponent, -6);
+        assert_eq!(f.tick(1.5e-4), "150");
+        assert_eq!(f.axis_label("dte [m]"), "dte [µm]");
+        assert_eq!(f.axis_label("ratio [-]"), "ratio [-] (x 1e-6)");
+        assert_eq!(f.axis_label("level [dB re 1]"), "level [dB re 1] (x 1e-6)");
+        let f = AxisFormat::for_range(2.0e5, 2.3e5);
+        assert_eq!(f.axis_label("axle load [N]"), "axle load [kN]");
+        assert_eq!(f.tick(2.25e5), "225");
+    }
+
+    #[test]
+    fn mesh_marks_are_the_harmonics_and_their_sidebands() {
+        // 848.8 Hz mesh of a 36.9 Hz pinion (23 teeth at 100 km/h, docs/model.md section 11).
+        let (mesh, side) = mesh_marks(848.8, 36.9, 3, 1, 2000.0);
+        assert_eq!(mesh, vec![848.8, 1697.6]);
+        let want = [848.8 - 36.9, 848.8 + 36.9, 1697.6 - 36.9, 1697.6 + 36.9];
+        assert_eq!(side.len(), 4);
+        for (a, b) in side.iter().zip(want) {
+            assert!((a - b).abs() < 1e-9, "{a} {b}");
+        }
+        assert_eq!(
+            amplitude_db(&[1.0, 0.1, 0.0], 1.0, -100.0),
+            vec![0.0, -20.0, -100.0]
+        );
+    }
+
+    #[test]
+    fn styled_series_draw() {
+        let dir = tempfile::tempdir().unwrap();
+        let pts: Vec<(f64, f64)> = (0..5).map(|i| (i as f64, (i * i) as f64)).collect();
+        let panel = Panel::new("styles", "crack [%]", "k [N/m]")
+            .with(Series::new("healthy", pts.clone()))
+            .with(Series::new("cracked", pts).with_markers())
+            .with(Series::vertical_marks("marks", &[1.5, 2.5, 99.0]));
+        save_png(&dir.path().join("s.png"), &[panel], 640, 300).unwrap();
+        assert!(dir.path().join("s.png").is_file());
     }
 
     #[test]

@@ -354,6 +354,187 @@ impl Indicators {
     }
 }
 
+/// How the unit of an indicator follows from the unit `[x]` of the analysed signal: `[x]^power`
+/// times a shaft order (cycles per revolution of the tachometer shaft) to `order_power`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct IndicatorUnit {
+    /// Power of the signal unit (0 for a dimensionless indicator; 0.5 for p17's `sqrt s_k`).
+    pub signal_power: f64,
+    /// Power of the shaft order.
+    pub order_power: i32,
+}
+
+impl IndicatorUnit {
+    /// The unit as text for a signal in `signal_unit` (e.g. `m/s2`): `-` when dimensionless,
+    /// `m/s2`, `(m/s2)^2`, `order`, `order (m/s2)^0.5`.
+    pub fn text(&self, signal_unit: &str) -> String {
+        let x = if signal_unit.is_empty() {
+            "signal unit"
+        } else {
+            signal_unit
+        };
+        let signal = if self.signal_power == 0.0 {
+            String::new()
+        } else if self.signal_power == 1.0 {
+            x.to_string()
+        } else {
+            format!("({x})^{}", self.signal_power)
+        };
+        let order = match self.order_power {
+            0 => String::new(),
+            1 => "order".to_string(),
+            p => format!("order^{p}"),
+        };
+        match (order.is_empty(), signal.is_empty()) {
+            (true, true) => "-".to_string(),
+            (false, true) => order,
+            (true, false) => signal,
+            (false, false) => format!("{order} {signal}"),
+        }
+    }
+}
+
+/// Unit and meaning of every column of [`Indicators::named_values`], in that order: `(name,
+/// unit, description)`. The spectral statistics of Lei, He & Zi (2008) take the order
+/// amplitudes `s_k` (signal unit) at the orders `f_k`; several of them are not dimensionless
+/// (p17 has `sqrt s`, so p21..p24 carry powers of the signal unit and change with it).
+pub fn indicator_legend() -> Vec<(&'static str, IndicatorUnit, &'static str)> {
+    let u = |signal_power: f64, order_power: i32| IndicatorUnit {
+        signal_power,
+        order_power,
+    };
+    vec![
+        ("rms", u(1.0, 0), "RMS of the synchronous average"),
+        (
+            "kurtosis",
+            u(0.0, 0),
+            "kurtosis (non-excess) of the average",
+        ),
+        ("crest_factor", u(0.0, 0), "max |average| / RMS(average)"),
+        ("peak_to_peak", u(1.0, 0), "max - min of the average"),
+        (
+            "fm0",
+            u(0.0, 0),
+            "FM0: peak-to-peak / sum of the mesh-harmonic amplitudes (Stewart 1977)",
+        ),
+        (
+            "fm4",
+            u(0.0, 0),
+            "FM4: kurtosis of the difference signal (Stewart 1977)",
+        ),
+        (
+            "m6a",
+            u(0.0, 0),
+            "M6A: sixth normalised moment of the difference signal (Martin 1989)",
+        ),
+        (
+            "m8a",
+            u(0.0, 0),
+            "M8A: eighth normalised moment of the difference signal (Martin 1989)",
+        ),
+        (
+            "na4",
+            u(0.0, 0),
+            "NA4: residual kurtosis over the run's mean residual variance (Zakrajsek et al. 1993)",
+        ),
+        (
+            "nb4",
+            u(0.0, 0),
+            "NB4: NA4 of the mesh-band envelope (Zakrajsek et al. 1993)",
+        ),
+        (
+            "energy_ratio",
+            u(0.0, 0),
+            "RMS(difference) / RMS(regular) (Swansson 1980)",
+        ),
+        (
+            "sideband_level_factor",
+            u(0.0, 0),
+            "(A_{z-1} + A_{z+1}) / std(average) (Lebold et al. 2000)",
+        ),
+        (
+            "energy_operator_kurtosis",
+            u(0.0, 0),
+            "kurtosis of the Teager-Kaiser energy operator of the average",
+        ),
+        (
+            "spectrum_mean",
+            u(1.0, 0),
+            "p12: mean order amplitude sum s_k / K",
+        ),
+        (
+            "spectrum_variance",
+            u(2.0, 0),
+            "p13: variance of the order amplitudes",
+        ),
+        (
+            "spectrum_skewness",
+            u(0.0, 0),
+            "p14: skewness of the order amplitudes",
+        ),
+        (
+            "spectrum_kurtosis",
+            u(0.0, 0),
+            "p15: kurtosis of the order amplitudes",
+        ),
+        (
+            "frequency_center",
+            u(0.0, 1),
+            "p16: frequency centre sum f_k s_k / sum s_k",
+        ),
+        (
+            "frequency_std",
+            u(0.5, 1),
+            "p17: sqrt(sum (f_k - p16)^2 s_k / K), spread of frequency",
+        ),
+        (
+            "rms_frequency",
+            u(0.0, 1),
+            "p18: RMS frequency sqrt(sum f_k^2 s_k / sum s_k)",
+        ),
+        (
+            "frequency_p19",
+            u(0.0, 1),
+            "p19: sqrt(sum f_k^4 s_k / sum f_k^2 s_k), fourth-to-second moment frequency",
+        ),
+        (
+            "frequency_p20",
+            u(0.0, 0),
+            "p20: sum f_k^2 s_k / sqrt(sum s_k sum f_k^4 s_k), spectral concentration",
+        ),
+        (
+            "frequency_p21",
+            u(0.5, 0),
+            "p21: p17 / p16, coefficient of variability of frequency",
+        ),
+        (
+            "frequency_p22",
+            u(-0.5, 0),
+            "p22: sum (f_k - p16)^3 s_k / (K p17^3), frequency skewness",
+        ),
+        (
+            "frequency_p23",
+            u(-1.0, 0),
+            "p23: sum (f_k - p16)^4 s_k / (K p17^4), frequency kurtosis",
+        ),
+        (
+            "frequency_p24",
+            u(0.75, 0),
+            "p24: sum sqrt|f_k - p16| s_k / (K sqrt p17), square-root spread of frequency",
+        ),
+    ]
+}
+
+/// Rows `[column, unit, description]` of the units sidecar of an `indicators.csv`
+/// (`indicators_units.csv`): for every indicator of [`indicator_legend`], its unit for a signal
+/// in `signal_unit`.
+pub fn indicator_unit_rows(signal_unit: &str) -> Vec<[String; 3]> {
+    indicator_legend()
+        .into_iter()
+        .map(|(name, unit, text)| [name.to_string(), unit.text(signal_unit), text.to_string()])
+        .collect()
+}
+
 /// NA4 and NB4 of the last record: records are block averages of `record_revolutions`
 /// revolutions; NA4 uses their residuals, NB4 their envelopes in the band around the mesh order.
 fn record_kurtoses<R: AsRef<[f64]>>(
@@ -419,4 +600,71 @@ fn block_averages<R: AsRef<[f64]>>(
             avg
         })
         .collect())
+}
+
+#[cfg(test)]
+mod legend_tests {
+    use super::*;
+
+    fn frequency_values(f: &FrequencyStats) -> Vec<(&'static str, f64)> {
+        let i = Indicators {
+            rms: 0.0,
+            kurtosis: 0.0,
+            crest_factor: 0.0,
+            peak_to_peak: 0.0,
+            fm0: 0.0,
+            fm4: 0.0,
+            m6a: 0.0,
+            m8a: 0.0,
+            na4: 0.0,
+            nb4: 0.0,
+            energy_ratio: 0.0,
+            sideband_level_factor: 0.0,
+            energy_operator_kurtosis: 0.0,
+            frequency: *f,
+        };
+        i.named_values()
+    }
+
+    #[test]
+    fn the_legend_names_every_column_and_its_units_follow_the_definitions() {
+        let f: Vec<f64> = (1..=64).map(f64::from).collect();
+        let s: Vec<f64> = f
+            .iter()
+            .map(|&k| 1.0 + 0.5 * (0.3 * k).sin() + if k % 23.0 == 0.0 { 4.0 } else { 0.0 })
+            .collect();
+        let base = frequency_values(&FrequencyStats::compute(&f, &s));
+        let legend = indicator_legend();
+        let names: Vec<&str> = legend.iter().map(|(n, _, _)| *n).collect();
+        let columns: Vec<&str> = base.iter().map(|(n, _)| *n).collect();
+        assert_eq!(names, columns);
+        // Scaling the amplitudes by c scales each statistic by c^signal_power; scaling the
+        // orders by b (amplitudes fixed) scales it by b^order_power: the units are the
+        // definitions', not guesses.
+        let (c, b) = (3.0, 2.0);
+        let scaled_s: Vec<f64> = s.iter().map(|x| c * x).collect();
+        let scaled_f: Vec<f64> = f.iter().map(|x| b * x).collect();
+        let by_amplitude = frequency_values(&FrequencyStats::compute(&f, &scaled_s));
+        let by_order = frequency_values(&FrequencyStats::compute(&scaled_f, &s));
+        for (i, (name, unit, _)) in legend.iter().enumerate().skip(13) {
+            let want = base[i].1 * c.powf(unit.signal_power);
+            assert!(
+                (by_amplitude[i].1 - want).abs() <= 1e-9 * want.abs(),
+                "{name}: x{c} amplitude gives {} not {want}",
+                by_amplitude[i].1
+            );
+            let want = base[i].1 * b.powi(unit.order_power);
+            assert!(
+                (by_order[i].1 - want).abs() <= 1e-9 * want.abs(),
+                "{name}: x{b} orders gives {} not {want}",
+                by_order[i].1
+            );
+        }
+        let unit = |n: &str| legend.iter().find(|(m, _, _)| *m == n).unwrap().1;
+        assert_eq!(unit("rms").text("m/s2"), "m/s2");
+        assert_eq!(unit("fm4").text("m/s2"), "-");
+        assert_eq!(unit("frequency_center").text("m/s2"), "order");
+        assert_eq!(unit("frequency_std").text("m/s2"), "order (m/s2)^0.5");
+        assert_eq!(unit("spectrum_variance").text("N"), "(N)^2");
+    }
 }

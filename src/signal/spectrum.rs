@@ -170,6 +170,29 @@ pub fn keep_order_bins(spec: &mut [Complex64], orders: &[usize]) -> Result<(), I
     Ok(())
 }
 
+/// Single-sided amplitude spectrum of a uniformly sampled time signal `x` (interval `dt_s`):
+/// frequencies `k / (N dt)` \[Hz\] and amplitudes in the unit of `x`, `k = 0..=N/2` (`N` the
+/// even number of samples used: the last one is dropped when `x` has an odd length). The mean is
+/// removed and a Hann window `w_j = (1 - cos(2 pi j / N)) / 2` applied, with its coherent gain
+/// (1/2) divided out, so that a sine of amplitude `c` on a bin reads `c` (Randall 2011,
+/// sec. 3.6). What `locogear plot` draws in dB.
+pub fn amplitude_spectrum_hz(x: &[f64], dt_s: f64) -> Result<(Vec<f64>, Vec<f64>), InputError> {
+    InputError::check_positive("spectrum.dt_s", dt_s)?;
+    let n = x.len() - x.len() % 2;
+    let fft = OrderFft::new(n)?;
+    let mean = x[..n].iter().sum::<f64>() / n as f64;
+    let tau = std::f64::consts::TAU;
+    let windowed: Vec<f64> = x[..n]
+        .iter()
+        .enumerate()
+        .map(|(j, &v)| (v - mean) * 0.5 * (1.0 - (tau * j as f64 / n as f64).cos()))
+        .collect();
+    let amplitudes: Vec<f64> = fft.amplitudes(&windowed)?.iter().map(|a| 2.0 * a).collect();
+    let df = 1.0 / (n as f64 * dt_s);
+    let freqs = (0..amplitudes.len()).map(|k| k as f64 * df).collect();
+    Ok((freqs, amplitudes))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -199,5 +222,24 @@ mod tests {
         assert!(others < 1e-12);
         assert!(fft.zero_orders(&x, &[129]).is_err());
         assert!(fft.forward(&x[..10]).is_err());
+    }
+
+    #[test]
+    fn the_hann_spectrum_reads_a_tone_amplitude_on_its_bin() {
+        // 2.5 sin(2 pi 125 t) + 0.5 at 1 kHz for 1.024 s: 125 Hz is bin 128 (df = 1/1.024 s).
+        let (dt, n) = (1e-3, 1024);
+        let f0 = 128.0 / (n as f64 * dt);
+        let x: Vec<f64> = (0..n)
+            .map(|j| 0.5 + 2.5 * (std::f64::consts::TAU * f0 * j as f64 * dt).sin())
+            .collect();
+        let (f, a) = amplitude_spectrum_hz(&x, dt).unwrap();
+        assert_eq!(f.len(), n / 2 + 1);
+        assert!((f[128] - f0).abs() < 1e-12);
+        assert!((a[128] - 2.5).abs() < 1e-9, "{}", a[128]);
+        // The Hann window leaks into the two neighbours only, at half the amplitude each.
+        assert!((a[127] - 1.25).abs() < 1e-9 && (a[129] - 1.25).abs() < 1e-9);
+        assert!(a[0] < 1e-9, "mean removed: {}", a[0]);
+        assert!(a[140] < 1e-9);
+        assert!(amplitude_spectrum_hz(&x, 0.0).is_err());
     }
 }

@@ -4,6 +4,7 @@ use std::io::Write as _;
 
 use super::system::Locomotive;
 use super::track_model::TrackModel;
+use crate::InputError;
 use crate::drive::MeshStiffness;
 use crate::vehicle::dofs::{self, AXLES, BOGIES, CARBODY, ROT, X, Z};
 
@@ -23,7 +24,9 @@ pub fn channel_specs() -> Vec<(String, &'static str)> {
         s.push((format!("wheelset[{k}].acc_x"), "m/s2"));
         s.push((format!("motor[{k}].acc_z"), "m/s2"));
         s.push((format!("motor[{k}].acc_x"), "m/s2"));
-        s.push((format!("wheel_rail[{k}].normal_force"), "N"));
+        // Wheel load Q: the vertical wheel-rail force on one wheel (the wheelset's total over its
+        // contacts; the model's two wheels carry the same load, docs/model.md section 6).
+        s.push((format!("wheel_rail[{k}].wheel_load"), "N"));
         s.push((format!("wheel_rail[{k}].creep_force"), "N"));
         s.push((format!("drive[{k}].mesh_force"), "N"));
         s.push((format!("drive[{k}].mesh_stiffness"), "N/m"));
@@ -157,12 +160,11 @@ impl<W: std::io::Write> CsvChannelWriter<W> {
 
 impl<W: std::io::Write> ChannelSink for CsvChannelWriter<W> {
     fn push(&mut self, t: f64, row: &[f64]) -> std::io::Result<()> {
-        use std::fmt::Write;
         self.line.clear();
-        // Writing into a String cannot fail.
-        let _ = write!(self.line, "{t}");
-        for x in row {
-            let _ = write!(self.line, ",{x}");
+        push_number(&mut self.line, t);
+        for &x in row {
+            self.line.push(',');
+            push_number(&mut self.line, x);
         }
         self.line.push('\n');
         self.out.write_all(self.line.as_bytes())
@@ -170,6 +172,161 @@ impl<W: std::io::Write> ChannelSink for CsvChannelWriter<W> {
 
     fn finish(&mut self) -> std::io::Result<()> {
         self.out.flush()
+    }
+}
+
+/// Longest text [`push_number`] writes for a finite `f64` \[characters\]: sign, 17 significant
+/// digits, the point and a three-digit exponent (`-1.2345678901234567e-308`).
+pub const MAX_NUMBER_CHARS: usize = 24;
+
+/// Appends `x` as the shortest text that parses back to exactly `x` (Rust's `Display` and
+/// `LowerExp` of `f64` both print the shortest round-trip digits): positional for
+/// `1e-4 <= |x| < 1e15` and zero, scientific otherwise, so that `5.88e-15` is
+/// `5.8831272400917125e-15`, not `0.0000000000000058831272400917125`. At most
+/// [`MAX_NUMBER_CHARS`] characters.
+pub fn push_number(out: &mut String, x: f64) {
+    use std::fmt::Write;
+    let a = x.abs();
+    // Writing into a String cannot fail.
+    if a == 0.0 || (1e-4..1e15).contains(&a) || !a.is_finite() {
+        let _ = write!(out, "{x}");
+    } else {
+        let _ = write!(out, "{x:e}");
+    }
+}
+
+/// The shortest round-trip text of `x` ([`push_number`]).
+pub fn number_text(x: f64) -> String {
+    let mut s = String::new();
+    push_number(&mut s, x);
+    s
+}
+
+/// Other names of recorded channels, as railway engineers call them: `(alias, channel)` with
+/// `{k}` the axle 1..=4. The axle-box acceleration is the wheelset's (the model's axle box moves
+/// with its wheelset, docs/model.md section 5).
+pub const CHANNEL_ALIASES: [(&str, &str); 2] = [
+    ("axlebox[{k}].acc_z", "wheelset[{k}].acc_z"),
+    ("axlebox[{k}].acc_x", "wheelset[{k}].acc_x"),
+];
+
+/// The recorded channel that `name` stands for: `name` itself, or the channel of which it is an
+/// alias ([`CHANNEL_ALIASES`]), e.g. `axlebox[1].acc_z` -> `wheelset[1].acc_z`.
+pub fn canonical_channel_name(name: &str) -> String {
+    for k in 1..=AXLES {
+        for (alias, channel) in CHANNEL_ALIASES {
+            if name == alias.replace("{k}", &k.to_string()) {
+                return channel.replace("{k}", &k.to_string());
+            }
+        }
+    }
+    name.to_string()
+}
+
+/// Whether `name` matches the glob `pattern`: `*` any run of characters, `?` one character,
+/// everything else (brackets too) literally, so `motor[*].acc_z` matches `motor[1].acc_z`.
+pub fn glob_matches(pattern: &str, name: &str) -> bool {
+    let (p, n): (Vec<char>, Vec<char>) = (pattern.chars().collect(), name.chars().collect());
+    // Iterative matcher with one backtrack point (the last `*`).
+    let (mut i, mut j) = (0, 0);
+    let mut star: Option<(usize, usize)> = None;
+    while j < n.len() {
+        if i < p.len() && (p[i] == '?' || p[i] == n[j]) {
+            i += 1;
+            j += 1;
+        } else if i < p.len() && p[i] == '*' {
+            star = Some((i, j));
+            i += 1;
+        } else if let Some((si, sj)) = star {
+            i = si + 1;
+            j = sj + 1;
+            star = Some((si, sj + 1));
+        } else {
+            return false;
+        }
+    }
+    p[i..].iter().all(|&c| c == '*')
+}
+
+/// The indices into `names` selected by `patterns` (channel names, their aliases, or globs over
+/// either), in `names` order without repeats. A pattern that selects nothing is refused with the
+/// list of valid names.
+pub fn select_channels(names: &[String], patterns: &[String]) -> Result<Vec<usize>, InputError> {
+    let mut keep = vec![false; names.len()];
+    for pattern in patterns {
+        let canonical = canonical_channel_name(pattern);
+        let mut any = false;
+        for (i, name) in names.iter().enumerate() {
+            let by_alias = CHANNEL_ALIASES.iter().any(|(alias, channel)| {
+                (1..=AXLES).any(|k| {
+                    let ks = k.to_string();
+                    channel.replace("{k}", &ks) == *name
+                        && glob_matches(pattern, &alias.replace("{k}", &ks))
+                })
+            });
+            if *name == canonical || glob_matches(pattern, name) || by_alias {
+                keep[i] = true;
+                any = true;
+            }
+        }
+        if !any {
+            let aliases: Vec<&str> = CHANNEL_ALIASES.iter().map(|(a, _)| *a).collect();
+            return Err(InputError::new(
+                "channels",
+                pattern,
+                format!(
+                    "matches no channel; valid names (globs with * and ? allowed, aliases {}): {}",
+                    aliases.join(", "),
+                    names.join(", ")
+                ),
+            ));
+        }
+    }
+    Ok((0..names.len()).filter(|&i| keep[i]).collect())
+}
+
+/// A sink that passes only the columns `columns` (indices into the full row) on to `inner`.
+#[derive(Debug)]
+pub struct SelectedChannels<S> {
+    /// The sink that receives the selected columns.
+    pub inner: S,
+    columns: Vec<usize>,
+    row: Vec<f64>,
+}
+
+impl<S: ChannelSink> SelectedChannels<S> {
+    /// Forwards the columns `columns` of every row to `inner`.
+    pub fn new(inner: S, columns: Vec<usize>) -> Self {
+        let row = Vec::with_capacity(columns.len());
+        Self {
+            inner,
+            columns,
+            row,
+        }
+    }
+}
+
+impl<S: ChannelSink> ChannelSink for SelectedChannels<S> {
+    fn push(&mut self, t: f64, row: &[f64]) -> std::io::Result<()> {
+        self.row.clear();
+        self.row.extend(self.columns.iter().map(|&c| row[c]));
+        self.inner.push(t, &self.row)
+    }
+
+    fn finish(&mut self) -> std::io::Result<()> {
+        self.inner.finish()
+    }
+}
+
+impl Channels {
+    /// Only the channels `columns` (indices, e.g. from [`select_channels`]), in that order.
+    pub fn select(&self, columns: &[usize]) -> Channels {
+        Channels {
+            names: columns.iter().map(|&c| self.names[c].clone()).collect(),
+            units: columns.iter().map(|&c| self.units[c]).collect(),
+            time_s: self.time_s.clone(),
+            data: columns.iter().map(|&c| self.data[c].clone()).collect(),
+        }
     }
 }
 
@@ -201,7 +358,7 @@ pub fn sample_row<T: TrackModel, K: MeshStiffness>(
         push(a[w + X]);
         push(a[m + Z]);
         push(a[m + X]);
-        push(contact.forces[k].normal_n);
+        push(contact.forces[k].normal_n / system.core.contact().contacts_per_wheelset());
         push(contact.forces[k].creep_n);
         push(mesh[k].force_n);
         push(mesh[k].stiffness_n_m);
@@ -214,4 +371,117 @@ pub fn sample_row<T: TrackModel, K: MeshStiffness>(
     }
     push(v[CARBODY + X]);
     push(start_position_m + u[CARBODY + X]);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_are_written_as_their_shortest_round_trip_text() {
+        // The value of issue 14, and edge cases of the positional / scientific switch.
+        assert_eq!(
+            number_text(5.8831272400917125e-15),
+            "5.8831272400917125e-15"
+        );
+        assert_eq!(number_text(0.0), "0");
+        assert_eq!(number_text(-0.25), "-0.25");
+        assert_eq!(number_text(1e-4), "0.0001");
+        assert_eq!(number_text(9.9e-5), "9.9e-5");
+        assert_eq!(number_text(1e15), "1e15");
+        assert_eq!(number_text(211_000.5), "211000.5");
+        // Every value parses back to the same bits, and no text is longer than the bound; a
+        // deterministic spread over magnitudes 1e-300..1e300 and both signs (xorshift bits).
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut longest = 0;
+        for i in 0..200_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let mantissa = (state >> 11) as f64 / (1u64 << 53) as f64;
+            let exponent = (i % 601) as i32 - 300;
+            let sign = if state & 1 == 0 { 1.0 } else { -1.0 };
+            let x = sign * (1.0 + mantissa) * 10f64.powi(exponent);
+            let text = number_text(x);
+            assert_eq!(
+                text.parse::<f64>().unwrap().to_bits(),
+                x.to_bits(),
+                "{text}"
+            );
+            longest = longest.max(text.len());
+        }
+        assert!(longest <= MAX_NUMBER_CHARS, "{longest}");
+        for x in [f64::MIN_POSITIVE, -f64::MAX, 5e-324, 1.0 / 3.0] {
+            let text = number_text(x);
+            assert_eq!(text.parse::<f64>().unwrap(), x);
+            assert!(text.len() <= MAX_NUMBER_CHARS, "{text}");
+        }
+    }
+
+    #[test]
+    fn globs_treat_brackets_literally() {
+        assert!(glob_matches("motor[*].acc_z", "motor[1].acc_z"));
+        assert!(glob_matches("motor[?].acc_*", "motor[4].acc_x"));
+        assert!(!glob_matches("motor[*].acc_z", "motor[1].acc_x"));
+        assert!(glob_matches("*", "vehicle.speed"));
+        assert!(glob_matches("*.acc_z", "carbody.acc_z"));
+        assert!(!glob_matches("motor1", "motor[1]"));
+        assert!(glob_matches("a*b*c", "axxbyyc"));
+        assert!(!glob_matches("a*b*c", "axxbyy"));
+    }
+
+    #[test]
+    fn channels_are_selected_by_name_alias_and_glob_and_unknown_names_are_refused() {
+        let names: Vec<String> = channel_specs().into_iter().map(|(n, _)| n).collect();
+        let pick = |p: &[&str]| {
+            let p: Vec<String> = p.iter().map(|s| s.to_string()).collect();
+            select_channels(&names, &p)
+                .map(|ix| ix.iter().map(|&i| names[i].clone()).collect::<Vec<_>>())
+        };
+        assert_eq!(
+            pick(&["motor[*].acc_z"]).unwrap(),
+            (1..=4)
+                .map(|k| format!("motor[{k}].acc_z"))
+                .collect::<Vec<_>>()
+        );
+        // An alias selects its channel; repeats are written once, in recording order.
+        assert_eq!(
+            pick(&[
+                "drive[1].pinion_angle",
+                "axlebox[1].acc_z",
+                "wheelset[1].acc_z"
+            ])
+            .unwrap(),
+            vec![
+                "wheelset[1].acc_z".to_string(),
+                "drive[1].pinion_angle".to_string()
+            ]
+        );
+        assert_eq!(pick(&["axlebox[*].acc_x"]).unwrap().len(), 4);
+        let err = pick(&["motor[1].acc_y"]).unwrap_err().to_string();
+        assert!(
+            err.contains("channels") && err.contains("motor[1].acc_y"),
+            "{err}"
+        );
+        assert!(
+            err.contains("motor[1].acc_z") && err.contains("vehicle.position"),
+            "{err}"
+        );
+        assert_eq!(
+            canonical_channel_name("axlebox[3].acc_z"),
+            "wheelset[3].acc_z"
+        );
+        assert_eq!(canonical_channel_name("motor[3].acc_z"), "motor[3].acc_z");
+    }
+
+    #[test]
+    fn a_selection_writes_only_its_columns() {
+        let names = vec!["a".to_string(), "b".to_string(), "c".to_string()];
+        let mut sink = SelectedChannels::new(Channels::default(), vec![0, 2]);
+        sink.inner.names = vec![names[0].clone(), names[2].clone()];
+        sink.inner.data = vec![Vec::new(), Vec::new()];
+        sink.push(0.5, &[1.0, 2.0, 3.0]).unwrap();
+        assert_eq!(sink.inner.data, vec![vec![1.0], vec![3.0]]);
+        assert_eq!(sink.inner.time_s, vec![0.5]);
+    }
 }

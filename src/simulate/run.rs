@@ -58,8 +58,13 @@ pub struct RunSummary {
     pub dofs: usize,
     /// Highest circular frequency bound used for the step check (rad/s).
     pub highest_circular_frequency_rad_s: f64,
-    /// Static wheel loads at the start (N).
-    pub static_wheel_loads_n: [f64; AXLES],
+    /// Static axle loads at the start, per wheelset (N): the weight each wheelset puts on the
+    /// rails (211-227 kN for the reference locomotive; called `static_wheel_loads_n` before
+    /// issue 14).
+    pub static_axle_loads_n: [f64; AXLES],
+    /// Static wheel loads Q at the start, per wheelset (N): the axle load over the wheelset's
+    /// wheels (contacts), the load of one wheel.
+    pub static_wheel_loads_q_n: [f64; AXLES],
     /// Steady motor torque at the start (N m).
     pub initial_motor_torque_nm: f64,
     /// Statistics of the main channels (accelerations, forces, DTE, torque).
@@ -545,7 +550,10 @@ pub fn run_locomotive_into<T: TrackModel, K: MeshStiffness>(
         step_s: s.step_s,
         dofs: n,
         highest_circular_frequency_rad_s: omega_max,
-        static_wheel_loads_n: init.wheel_loads_n,
+        static_axle_loads_n: init.wheel_loads_n,
+        static_wheel_loads_q_n: init
+            .wheel_loads_n
+            .map(|p| p / loco.core.contact().contacts_per_wheelset()),
         initial_motor_torque_nm: init.motor_torque_nm,
         channels: stats.stats(),
     };
@@ -556,7 +564,7 @@ pub fn run_locomotive_into<T: TrackModel, K: MeshStiffness>(
 /// Whether `name` is one of the main channels of the summary statistics.
 fn is_main_channel(name: &str) -> bool {
     name.contains(".acc_")
-        || name.ends_with("normal_force")
+        || name.ends_with("wheel_load")
         || name.ends_with("creep_force")
         || name.ends_with("mesh_force")
         || name.ends_with(".dte")

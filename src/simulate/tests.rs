@@ -60,7 +60,19 @@ fn check_rest_loads<T: TrackModel, K: MeshStiffness>(
         ..s.clone()
     };
     let r = run_locomotive(&at_rest, loco, start, &mut |_| {}, |_, _| false).unwrap();
-    let total: f64 = r.summary.static_wheel_loads_n.iter().sum();
+    let total: f64 = r.summary.static_axle_loads_n.iter().sum();
+    // Two wheels per wheelset: the wheel load Q is half the axle load.
+    for (q, p) in r
+        .summary
+        .static_wheel_loads_q_n
+        .iter()
+        .zip(&r.summary.static_axle_loads_n)
+    {
+        assert!(
+            (2.0 * q - p).abs() <= 1e-12 * p,
+            "Q {q} N of axle load {p} N"
+        );
+    }
     assert!(
         (total - weight).abs() < 1e-9 * weight,
         "{total} vs {weight}"
@@ -68,17 +80,18 @@ fn check_rest_loads<T: TrackModel, K: MeshStiffness>(
     for k in 1..=AXLES {
         let p = r
             .channels
-            .get(&format!("wheel_rail[{k}].normal_force"))
+            .get(&format!("wheel_rail[{k}].wheel_load"))
             .unwrap();
+        // At rest every wheel carries an eighth of the weight (four axles of two wheels).
         for &x in p {
             assert!(
-                (x - weight / 4.0).abs() < 1e-6 * weight,
-                "wheelset {k}: {x} N vs axle load {} N",
-                weight / 4.0
+                (x - weight / 8.0).abs() < 1e-6 * weight,
+                "wheelset {k}: wheel load {x} N vs {} N",
+                weight / 8.0
             );
         }
     }
-    r.summary.static_wheel_loads_n
+    r.summary.static_axle_loads_n
 }
 
 #[test]

@@ -19,7 +19,7 @@ fn scenario(model: TrackModelKind, attenuation: f64) -> Scenario {
 }
 
 const CHANNELS: [&str; 4] = [
-    "wheel_rail[1].normal_force",
+    "wheel_rail[1].wheel_load",
     "wheelset[1].acc_z",
     "motor[1].acc_z",
     "drive[1].mesh_force",

@@ -11,7 +11,7 @@ use super::config::{StudyConfig, TACHOMETER_CHANNEL};
 use super::solver::CaseSolver;
 use crate::gear::{AngleRange, TvmsTable};
 use crate::signal::{Analysis, AnalysisConfig, Indicators, analyze_angle};
-use crate::simulate::{Channels, Scenario};
+use crate::simulate::{ChannelSink as _, Channels, Scenario};
 
 /// The mesh stiffness of a case over one pinion revolution.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -103,6 +103,9 @@ pub fn run_case(
     let run = solver
         .run(&scenario, progress)
         .map_err(|e| e.in_case(case.index))?;
+    if let Some(dir) = &cfg.keep_responses {
+        keep_responses(cfg, case.index, &run.channels, dir)?;
+    }
     let channels = if cfg.measurement.is_off() {
         analyse_channels(cfg, case.index, &run.channels)?
     } else {
@@ -116,6 +119,41 @@ pub fn run_case(
         real_time_factor: run.summary.real_time_factor,
         wall_s: start.elapsed().as_secs_f64(),
     })
+}
+
+/// Writes `dir/case_<case>/responses.csv`: the study channels and the tachometer of `run`
+/// ([`StudyConfig::keep_responses`]).
+fn keep_responses(
+    cfg: &StudyConfig,
+    case: usize,
+    run: &Channels,
+    dir: &std::path::Path,
+) -> Result<(), StudyError> {
+    let path = dir.join(format!("case_{case}")).join("responses.csv");
+    let err = |source| StudyError::KeepResponses {
+        case,
+        path: path.display().to_string(),
+        source,
+    };
+    let mut wanted: Vec<String> = cfg.channels.clone();
+    if !wanted.iter().any(|c| c == TACHOMETER_CHANNEL) {
+        wanted.push(TACHOMETER_CHANNEL.to_string());
+    }
+    let columns = crate::simulate::channels::select_channels(&run.names, &wanted)?;
+    let kept = run.select(&columns);
+    if let Some(parent) = path.parent() {
+        std::fs::create_dir_all(parent).map_err(err)?;
+    }
+    let file = std::fs::File::create(&path).map_err(err)?;
+    let mut w =
+        crate::simulate::CsvChannelWriter::new(file, &kept.names, &kept.units).map_err(err)?;
+    let mut row = Vec::with_capacity(kept.data.len());
+    for (i, &t) in kept.time_s.iter().enumerate() {
+        row.clear();
+        row.extend(kept.data.iter().map(|column| column[i]));
+        w.push(t, &row).map_err(err)?;
+    }
+    w.finish().map_err(err)
 }
 
 /// ASA and indicators of every study channel after the transient.

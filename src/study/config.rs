@@ -117,6 +117,13 @@ pub struct StudyConfig {
     /// ([`super::detection`]). Default 1 replica ([`super::run_study`] runs replica 0 only;
     /// [`super::replicas::run_replicated`] runs them all).
     pub detection: DetectionConfig,
+    /// Folder where each case's simulated responses are kept, as
+    /// `case_<i>/responses.csv` (replica 0 only; `time [s]`, the study channels and the
+    /// tachometer `drive[1].pinion_angle` at the recording rate, the columns of `locogear
+    /// simulate`, so `locogear analyze` reads them). Default none: the responses are discarded
+    /// after the analysis.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub keep_responses: Option<std::path::PathBuf>,
     /// The scenario every case starts from (vehicle, track irregularity class 6 and its seed,
     /// gear, table, drives). Its speed, duration and crack are overwritten per case. Default: the
     /// reference scenario at a 10 kHz output rate.
@@ -140,6 +147,7 @@ impl Default for StudyConfig {
             analysis: AnalysisConfig::default(),
             measurement: MeasurementChain::default(),
             detection: DetectionConfig::default(),
+            keep_responses: None,
             base: Scenario {
                 sample_rate_hz: DEFAULT_SAMPLE_RATE_HZ,
                 ..Scenario::default()

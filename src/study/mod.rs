@@ -90,6 +90,16 @@ pub enum StudyError {
     /// The thread pool could not be built.
     #[error("cannot build the study thread pool: {0}")]
     Pool(String),
+    /// A case's responses could not be kept ([`StudyConfig::keep_responses`]).
+    #[error("case {case}: cannot write its responses to {path}")]
+    KeepResponses {
+        /// Case number.
+        case: usize,
+        /// The file being written.
+        path: String,
+        /// The I/O error.
+        source: std::io::Error,
+    },
 }
 
 impl From<SimError> for StudyError {

@@ -90,7 +90,11 @@ pub fn run_replicated(
     let cases = build_cases(cfg)?;
     let solver = cfg.solver.runner()?;
     let replicas = cfg.detection.replicas;
-    let configs: Vec<StudyConfig> = (0..replicas).map(|r| replica_config(cfg, r)).collect();
+    let mut configs: Vec<StudyConfig> = (0..replicas).map(|r| replica_config(cfg, r)).collect();
+    // The kept responses are replica 0's (StudyConfig::keep_responses).
+    for c in configs.iter_mut().skip(1) {
+        c.keep_responses = None;
+    }
     let runs: Vec<(usize, usize)> = (0..replicas)
         .flat_map(|r| (0..cases.len()).map(move |c| (r, c)))
         .collect();

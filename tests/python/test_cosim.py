@@ -170,8 +170,13 @@ def test_fmpy_simulate_ssp_agrees_with_the_jacobi_master(built, tmp_path):
     run_master(tmp_path / "master", stop, step)
     master = read_csv(tmp_path / "master" / "responses.csv")
     observed = ssp_with_observed_outputs(tmp_path, MAIN)
+    # The package is healthy by default; the master runs with --crack-depth CRACK_MM, so fmpy
+    # gets the same crack on drive 1.
+    parameters = parameter_set(observed)
+    parameters.parameters = [p for p in parameters.parameters if p.name != "drive1.crack.depth"]
+    parameters.parameters.append(Parameter(name="drive1.crack.depth", type="Real", value=CRACK_MM * 1e-3))
     result = simulate_ssp(
-        str(observed), stop_time=stop, step_size=step, parameter_set=parameter_set(observed)
+        str(observed), stop_time=stop, step_size=step, parameter_set=parameters
     )
     # fmpy labels a row with the step's start time; its values are those after the step.
     t_fmpy = result["time"] + step

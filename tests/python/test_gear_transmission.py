@@ -9,6 +9,7 @@ import csv
 import json
 import math
 import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -112,7 +113,7 @@ def stiffness_engine(tmp_path, depth_mm):
     summary = json.loads(out.stdout)
     with open(table, newline="") as f:
         rows = np.array(list(csv.reader(f))[1:], dtype=float)
-    return summary, rows[:, 0], rows[:, 1]
+    return summary, rows[:, 0], rows[:, 2]  # angle, cracked stiffness (column 1 is healthy)
 
 
 def test_a_crack_set_through_start_values_lowers_the_mesh_stiffness_as_the_engine_predicts(
@@ -123,9 +124,8 @@ def test_a_crack_set_through_start_values_lowers_the_mesh_stiffness_as_the_engin
     result = run_fmu(fmu, crack_depth_m=depth_mm * 1e-3)
     k = result["mesh_stiffness"]
     # The FMU reports the engine's table at its pinion angle: interpolate the printed table
-    # (periodic over one revolution). The CSV prints 7 significant digits of k and 1e-9 rad of
-    # angle; with slopes up to half the stiffness per table step (1.07e-3 rad) that allows about
-    # 1e-6 relative.
+    # (periodic over one revolution). The CSV prints shortest round-trip numbers (exact); the
+    # bound of 2e-6 relative is the one of the former 7-digit CSV, kept.
     theta = np.mod(result["pinion_angle"], 2 * math.pi)
     k_engine = np.interp(
         theta, np.append(angle, 2 * math.pi), np.append(k_table, k_table[0])
@@ -150,3 +150,62 @@ def test_an_out_of_range_crack_raises_and_the_log_names_it(fmu):
     with pytest.raises(Exception, match="fmi2ExitInitializationMode"):
         simulate_fmu(fmu, stop_time=0.01, start_values={"crack.depth": 0.02}, logger=logger)
     assert any("crack.depth" in m and "0.02" in m and "centre line" in m for m in messages), messages
+
+
+def test_the_model_description_carries_display_units_and_the_crack_profile_enumeration(fmu):
+    from fmpy import read_model_description
+
+    md = read_model_description(fmu)
+    by_name = {v.name: v for v in md.modelVariables}
+    # SI values shown in the units engineers write (issue 14, item 3).
+    assert by_name["crack.depth"].unit == "m"
+    assert by_name["crack.depth"].displayUnit == "mm"
+    assert by_name["crack.angle"].displayUnit == "deg"
+    assert by_name["line_of_centres"].displayUnit == "deg"
+    units = {u.name: u for u in md.unitDefinitions}
+    mm = {d.name: d for d in units["m"].displayUnits}["mm"]
+    assert mm.factor == 1000.0
+    # crack.profile is an Enumeration of the type CrackProfile, set with fmi2SetInteger.
+    profile = by_name["crack.profile"]
+    assert profile.type == "Enumeration"
+    assert profile.declaredType.name == "CrackProfile"
+    items = {i.name: int(i.value) for i in profile.declaredType.items}
+    assert items == {"uniform": 0, "parabolic": 1, "linear": 2}
+    # The enumeration value reaches the model: a parabolic crack of the same depth is weaker than
+    # a uniform one, so it lowers the mean stiffness less.
+    uniform = run_fmu(fmu, crack_depth_m=0.005)
+    parabolic = simulate_fmu(
+        fmu,
+        stop_time=N * DT,
+        output_interval=DT,
+        input=np.array(
+            [(i * DT, OMEGA * i * DT) for i in range(N + 1)],
+            dtype=[("time", np.float64), ("gear_angle", np.float64)],
+        ),
+        # The depth given in its display unit: fmpy converts (5, "mm") to 0.005 m through the
+        # DisplayUnit's factor.
+        start_values={"gear_speed": OMEGA, "motor_torque": TORQUE, "crack.depth": (5.0, "mm"),
+                      "crack.profile": 1},
+        output=["mesh_stiffness"],
+    )
+    assert np.mean(parabolic["mesh_stiffness"]) > np.mean(uniform["mesh_stiffness"])
+
+
+def test_the_fmpy_example_with_inputs_shows_the_mesh_frequency(fmu):
+    example = ROOT / "examples" / "fmpy_gear_transmission.py"
+    out = subprocess.run(
+        [sys.executable, str(example), fmu], check=True, capture_output=True, text=True
+    ).stdout
+    values = {}
+    for line in out.splitlines():
+        key, number = line.rsplit(" ", 2)[0], float(line.split()[-2])
+        values[key] = number
+    mesh = values["mesh frequency"]
+    # z2 omega / 2 pi for the reference gear (120 teeth) at 44.4 rad/s.
+    assert mesh == pytest.approx(120 * OMEGA / (2 * math.pi), rel=1e-12)
+    # The largest line of the mesh force is the mesh frequency, within the resolution of the
+    # 0.4 s analysed (2.5 Hz): the outputs are not zeros.
+    assert abs(values["largest mesh-force line"] - mesh) <= 2.5
+    # The mean mesh force carries the torque: r_b1 F = T_m.
+    rb1 = 0.5 * 0.010 * 23 * math.cos(math.radians(20.0))
+    assert abs(rb1 * values["mean mesh force"] - TORQUE) < 0.01 * TORQUE

@@ -30,8 +30,9 @@ def test_a_short_run_with_zero_inputs_stays_on_the_rail_at_speed(fmu):
         stop_time=0.02,
         step_size=1e-3,
         output_interval=1e-3,
-        output=["vehicle.speed", "wheel_rail[1].normal_force", "motor[1].acc_z"],
+        output=["vehicle.speed", "wheel_rail[1].wheel_load", "motor[1].acc_z"],
     )
     assert np.all(np.isfinite(result["motor[1].acc_z"]))
     assert abs(result["vehicle.speed"][-1] - 100 / 3.6) < 0.05
-    assert np.all(result["wheel_rail[1].normal_force"] > 1e5)
+    # Wheel load Q of one wheel: half the axle load of about 219 kN.
+    assert np.all(result["wheel_rail[1].wheel_load"] > 0.5e5)

@@ -465,7 +465,9 @@ mod tests {
             }
             match v.kind {
                 VarType::Real => m.set_real(v.vr, m.get_real(v.vr).unwrap()).unwrap(),
-                VarType::Integer => m.set_integer(v.vr, m.get_integer(v.vr).unwrap()).unwrap(),
+                VarType::Integer | VarType::Enumeration => {
+                    m.set_integer(v.vr, m.get_integer(v.vr).unwrap()).unwrap()
+                }
                 _ => unreachable!(),
             }
         }

@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 use super::variables::*;
 use crate::InputError;
 use crate::fmi::parameter::{self, Parameter};
+use crate::fmi::variables::{EnumerationItem, EnumerationType};
 use crate::fmus::DEFAULT_INTERNAL_STEP_S;
 use crate::gear::{CrackParams, CrackProfile, GearPairParams, TableParams};
 use crate::{fmu_integer, fmu_real};
@@ -224,8 +225,42 @@ impl GearTransmissionParams {
 
 /// The parameters' variable-table entries.
 pub fn variables() -> Vec<crate::fmi::Variable> {
-    PARAMETERS.iter().map(Parameter::variable).collect()
+    PARAMETERS
+        .iter()
+        .map(|q| {
+            let v = q.variable();
+            if q.vr == VR_CRACK_PROFILE {
+                v.enumeration(&CRACK_PROFILE_TYPE)
+            } else {
+                v
+            }
+        })
+        .collect()
 }
+
+/// The Enumeration type of `crack.profile` (the codes of [`crack_profile_code`]; the variable is
+/// read and written with the Integer functions, a master may show the names).
+pub static CRACK_PROFILE_TYPE: EnumerationType = EnumerationType {
+    name: "CrackProfile",
+    description: "Crack depth along the face width (Chen & Shao 2011)",
+    items: &[
+        EnumerationItem {
+            name: "uniform",
+            value: 0,
+            description: "q0 over the cracked length",
+        },
+        EnumerationItem {
+            name: "parabolic",
+            value: 1,
+            description: "q0 sqrt(1 - z / Lc)",
+        },
+        EnumerationItem {
+            name: "linear",
+            value: 2,
+            description: "q0 (1 - z / Lc)",
+        },
+    ],
+};
 
 /// FMU name, SI value and unit of Real parameter `vr` for a value in the library's unit (the
 /// start value a master writes for it); `vr` is one of the Real `VR_*` parameters.

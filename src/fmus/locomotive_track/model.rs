@@ -482,7 +482,8 @@ impl Run {
             31 => a[w + X],
             32 => a[m + Z],
             33 => a[m + X],
-            34 => contact.forces[k].normal_n,
+            // Wheel load Q of one wheel: the wheelset's normal force over its contacts.
+            34 => contact.forces[k].normal_n / self.system.core.contact().contacts_per_wheelset(),
             35 => contact.forces[k].creep_n,
             _ => return None,
         })

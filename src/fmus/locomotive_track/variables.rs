@@ -81,7 +81,7 @@ pub const AXLE_NAMES: [(&str, &str); 6] = [
     ("wheelset[{k}].acc_x", "m/s2"),
     ("motor[{k}].acc_z", "m/s2"),
     ("motor[{k}].acc_x", "m/s2"),
-    ("wheel_rail[{k}].normal_force", "N"),
+    ("wheel_rail[{k}].wheel_load", "N"),
     ("wheel_rail[{k}].creep_force", "N"),
 ];
 // Body responses from 1000.
@@ -153,16 +153,20 @@ pub fn variables() -> Vec<Variable> {
         ("vehicle.position", "m", VR_VEHICLE_POSITION),
     ];
     for (name, unit, vr) in body {
-        vars.push(
-            Variable::output(name, vr)
-                .unit(unit)
-                .describe(match name {
-                    "vehicle.speed" => "Car body speed",
-                    "vehicle.position" => "Car body position along the track",
-                    _ => "Acceleration (last internal evaluation)",
-                })
-                .depends_on(&[]),
-        );
+        let v = Variable::output(name, vr)
+            .unit(unit)
+            .describe(match name {
+                "vehicle.speed" => "Car body speed",
+                "vehicle.position" => "Car body position along the track",
+                _ => "Acceleration (last internal evaluation)",
+            })
+            .depends_on(&[]);
+        // Speeds read in km/h (the scenario's unit).
+        vars.push(if unit == "m/s" {
+            v.display_unit("km/h")
+        } else {
+            v
+        });
     }
     vars
 }

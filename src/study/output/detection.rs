@@ -193,7 +193,7 @@ fn spread_panels(study: &ReplicatedStudy, channel: &str) -> Vec<Panel> {
                 size_label(study.config.growth),
                 format!("{} [-]", display_name(ind)),
             )
-            .with(Series::from_xy("replica mean", &sizes, &d.mean))
+            .with(Series::from_xy("replica mean", &sizes, &d.mean).with_markers())
             .with(Series::new("mean +- 1 sd (band outline)", band));
             if d.threshold.value.is_finite() {
                 let last = sizes.last().copied().unwrap_or(0.0);

@@ -184,27 +184,20 @@ fn spectrum_panels(result: &StudyResult, c: usize) -> Vec<Panel> {
         .map(|k| h.order_amplitudes[k])
         .fold(0.0, f64::max)
         .max(f64::MIN_POSITIVE);
-    let db = |a: f64| (20.0 * (a / reference).log10()).max(DB_FLOOR);
     let stems = |amps: &[f64], skip: &[usize]| -> Vec<(f64, f64)> {
+        let db = locogear_db(&amps[..=last], reference);
         (1..=last)
             .filter(|k| !skip.contains(k))
             .flat_map(|k| {
                 let x = k as f64;
-                [(x - 0.2, DB_FLOOR), (x, db(amps[k])), (x + 0.2, DB_FLOOR)]
+                [(x - 0.2, DB_FLOOR), (x, db[k]), (x + 0.2, DB_FLOOR)]
             })
             .collect()
     };
-    // Markers: the mesh orders k z and their first sidebands k z +- 1, as thin vertical lines.
-    let marks = |offsets: &[i64]| -> Vec<(f64, f64)> {
-        (1..=3)
-            .flat_map(|k| offsets.iter().map(move |o| (k * teeth) as i64 + o))
-            .filter(|&o| o >= 1 && o as usize <= last)
-            .flat_map(|o| {
-                let x = o as f64;
-                [(x, DB_FLOOR), (x, MARK_TOP_DB), (x, DB_FLOOR)]
-            })
-            .collect()
-    };
+    // Markers: the mesh orders k z and their first sidebands k z +- 1 (shaft order 1), as
+    // dashed vertical lines (the same marks as `locogear plot`'s spectra in Hz).
+    let (mesh_orders, sideband_orders) =
+        crate::plot::mesh_marks(teeth as f64, 1.0, 3, 1, last as f64);
     let y_label = "amplitude [dB re largest healthy order]";
     let full = Panel::new(
         format!(
@@ -222,8 +215,11 @@ fn spectrum_panels(result: &StudyResult, c: usize) -> Vec<Panel> {
         case_label(largest, growth),
         stems(&l.order_amplitudes, &[]),
     ))
-    .with(Series::new("mesh orders k z", marks(&[0])))
-    .with(Series::new("sidebands k z +- 1", marks(&[-1, 1])));
+    .with(Series::vertical_marks("mesh orders k z", &mesh_orders))
+    .with(Series::vertical_marks(
+        "sidebands k z +- 1",
+        &sideband_orders,
+    ));
     let diff = Panel::new(
         format!(
             "{}: spectrum of the difference signal (regular orders and first sidebands removed)",
@@ -240,13 +236,18 @@ fn spectrum_panels(result: &StudyResult, c: usize) -> Vec<Panel> {
         case_label(largest, growth),
         stems(&l.order_amplitudes, &removed),
     ))
-    .with(Series::new("mesh orders k z", marks(&[0])))
-    .with(Series::new("sidebands k z +- 1", marks(&[-1, 1])));
+    .with(Series::vertical_marks("mesh orders k z", &mesh_orders))
+    .with(Series::vertical_marks(
+        "sidebands k z +- 1",
+        &sideband_orders,
+    ));
     vec![full, diff]
 }
 
-/// Top of the order markers \[dB\], above the 0 dB reference so they show over the stems.
-const MARK_TOP_DB: f64 = 10.0;
+/// Order amplitudes in dB re `reference`, floored at [`DB_FLOOR`] ([`crate::plot::amplitude_db`]).
+fn locogear_db(amplitudes: &[f64], reference: f64) -> Vec<f64> {
+    crate::plot::amplitude_db(amplitudes, reference, DB_FLOOR)
+}
 
 /// Lowest level drawn in the spectra \[dB\].
 const DB_FLOOR: f64 = -100.0;
@@ -273,7 +274,7 @@ fn indicator_panels(result: &StudyResult, channel: &str) -> Vec<Panel> {
                 if t.normalised.iter().any(|v| v.is_finite()) {
                     panel
                         .series
-                        .push(Series::from_xy(*name, &t.size_pct, &t.normalised));
+                        .push(Series::from_xy(*name, &t.size_pct, &t.normalised).with_markers());
                 }
             }
             (!panel.series.is_empty()).then_some(panel)

@@ -64,6 +64,7 @@ pub fn write_all(result: &StudyResult, dir: &Path) -> Result<Vec<PathBuf>, Outpu
     std::fs::create_dir_all(dir).map_err(|e| OutputError::io(dir, e))?;
     let mut files = vec![
         tables::write_indicators(result, &dir.join("indicators.csv"))?,
+        tables::write_indicator_units(result, &dir.join("indicators_units.csv"))?,
         tables::write_ranking(result, &dir.join("ranking.csv"))?,
     ];
     let figs = figures::write_figures(result, dir)?;

@@ -65,6 +65,67 @@ pub fn write_indicators(result: &StudyResult, path: &Path) -> Result<PathBuf, Ou
     Ok(path.to_path_buf())
 }
 
+/// Meaning of the key columns of `indicators.csv` (their units are in their names).
+const INDICATOR_KEY_LEGEND: [(&str, &str, &str); 7] = [
+    ("case", "-", "case number, 0 = healthy"),
+    (
+        "crack_depth [mm]",
+        "mm",
+        "pinion root crack depth q0 at the deepest face",
+    ),
+    (
+        "crack_depth [% of limit]",
+        "%",
+        "q0 in % of the depth limit h_c / sin(nu)",
+    ),
+    (
+        "crack_length [% of face width]",
+        "%",
+        "cracked length along the face width",
+    ),
+    (
+        "channel",
+        "-",
+        "analysed channel (its unit is in responses.csv)",
+    ),
+    (
+        "revolutions",
+        "-",
+        "pinion revolutions in the synchronous average",
+    ),
+    (
+        "shaft_frequency [Hz]",
+        "Hz",
+        "mean pinion rotation frequency",
+    ),
+];
+
+/// Writes `indicators_units.csv` beside `indicators.csv`: `column, unit, description` for every
+/// column (the indicators' units from [`crate::signal::indicators::indicator_legend`], for the
+/// channels' common unit, or written as powers of `signal unit` when the channels differ).
+pub fn write_indicator_units(result: &StudyResult, path: &Path) -> Result<PathBuf, OutputError> {
+    let err = |e| OutputError::csv(path, e);
+    let mut units: Vec<&str> = result
+        .results
+        .iter()
+        .flat_map(|r| r.channels.iter().map(|c| c.unit.as_str()))
+        .collect();
+    units.sort_unstable();
+    units.dedup();
+    let unit = if units.len() == 1 { units[0] } else { "" };
+    let mut w = csv::Writer::from_path(path).map_err(err)?;
+    w.write_record(["column", "unit", "description"])
+        .map_err(err)?;
+    for (column, unit, text) in INDICATOR_KEY_LEGEND {
+        w.write_record([column, unit, text]).map_err(err)?;
+    }
+    for row in crate::signal::indicators::indicator_unit_rows(unit) {
+        w.write_record(&row).map_err(err)?;
+    }
+    w.flush().map_err(|e| OutputError::io(path, e))?;
+    Ok(path.to_path_buf())
+}
+
 /// Writes `ranking.csv`: per channel, every indicator in ranking order (see
 /// [`crate::study::ranking`]).
 pub fn write_ranking(result: &StudyResult, path: &Path) -> Result<PathBuf, OutputError> {
