@@ -198,11 +198,13 @@ def test_the_fmpy_example_with_inputs_shows_the_mesh_frequency(fmu):
     ).stdout
     values = {}
     for line in out.splitlines():
-        key, number = line.rsplit(" ", 2)[0], float(line.split()[-2])
-        values[key] = number
+        # "<what> <number> <unit>"; fmpy's own warnings (inputs not in the signal) are skipped.
+        for key in ("mesh frequency", "largest mesh-force line", "mean mesh force"):
+            if line.startswith(key + " "):
+                values[key] = float(line.split()[-2])
     mesh = values["mesh frequency"]
     # z2 omega / 2 pi for the reference gear (120 teeth) at 44.4 rad/s.
-    assert mesh == pytest.approx(120 * OMEGA / (2 * math.pi), rel=1e-12)
+    assert mesh == pytest.approx(120 * OMEGA / (2 * math.pi), abs=0.005)  # printed to 0.01 Hz
     # The largest line of the mesh force is the mesh frequency, within the resolution of the
     # 0.4 s analysed (2.5 Hz): the outputs are not zeros.
     assert abs(values["largest mesh-force line"] - mesh) <= 2.5
