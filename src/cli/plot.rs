@@ -186,7 +186,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .max_frequency
         .unwrap_or((3.5 * mesh_hz).min(nyquist))
         .min(nyquist);
-    if !(f_max > 0.0) {
+    if f_max.is_nan() || f_max <= 0.0 {
         return Err(locogear::InputError::new(
             "--max-frequency",
             f_max,

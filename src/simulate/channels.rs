@@ -399,7 +399,7 @@ mod tests {
             state ^= state >> 7;
             state ^= state << 17;
             let mantissa = (state >> 11) as f64 / (1u64 << 53) as f64;
-            let exponent = (i % 601) as i32 - 300;
+            let exponent = (i % 601) - 300;
             let sign = if state & 1 == 0 { 1.0 } else { -1.0 };
             let x = sign * (1.0 + mantissa) * 10f64.powi(exponent);
             let text = number_text(x);
@@ -476,7 +476,7 @@ mod tests {
 
     #[test]
     fn a_selection_writes_only_its_columns() {
-        let names = vec!["a".to_string(), "b".to_string(), "c".to_string()];
+        let names = ["a".to_string(), "b".to_string(), "c".to_string()];
         let mut sink = SelectedChannels::new(Channels::default(), vec![0, 2]);
         sink.inner.names = vec![names[0].clone(), names[2].clone()];
         sink.inner.data = vec![Vec::new(), Vec::new()];
