@@ -8,6 +8,7 @@
 //! - [`gear`]: involute spur geometry, potential-energy mesh stiffness, the tooth root crack, TVMS table.
 //! - [`drive`]: one traction drive unit (rotor + pinion, mesh law with backlash and damping).
 //! - [`vehicle`]: Bo-Bo locomotive bodies, suspensions, traction, coupler resistance.
+//! - [`motor`]: the inverter-fed traction motor (characteristic, torque-control lag, inverter torque ripple).
 //! - [`track`]: Zhai's vertical ballasted track (modal rail, sleepers, ballast, subgrade).
 //! - [`contact`]: Hertz normal contact and Kalker/Shen-Hedrick-Elkins creep.
 //! - [`irregularity`]: American track spectrum vertical profiles.
@@ -39,6 +40,7 @@ pub mod integrate;
 pub mod irregularity;
 pub mod master;
 pub mod measurement;
+pub mod motor;
 pub mod plot;
 pub mod signal;
 pub mod simulate;

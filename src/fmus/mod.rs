@@ -4,13 +4,13 @@
 //!
 //! Every folder `src/fmus/<name>/` holds one model: `model.rs` (the [`crate::fmi::FmuModel`]
 //! implementation over the library's physics), `variables.rs` (its value references),
-//! `parameters.rs` (GearTransmission and LocomotiveTrack: the one table of their parameters,
+//! `parameters.rs` (GearTransmission, LocomotiveTrack and TractionMotor: the one table of their parameters,
 //! [`crate::fmi::parameter`]) and `documentation.html` (the FMU's documentation text); its
 //! `mod.rs` names the model `Model`. The thin cdylib crate `fmu/<name>/` only says
 //! `type Model = locogear::fmus::<name>::Model;` and includes the shared exports.
 //!
 //! Value references, per model: inputs from 0, outputs from 100, Real parameters from 200,
-//! Integer parameters from 300 (GearTransmission; the Oscillator and LocomotiveTrack keep their
+//! Integer parameters from 300 (GearTransmission and TractionMotor; the Oscillator and LocomotiveTrack keep their
 //! own documented blocks, see their `variables.rs`).
 //!
 //! Adding an FMU: a folder here, one line in [`all`], its crate under `fmu/` and in the workspace
@@ -19,6 +19,7 @@
 pub mod gear_transmission;
 pub mod locomotive_track;
 pub mod oscillator;
+pub mod traction_motor;
 
 use crate::fmi::FmuModel;
 use crate::fmi::registry::{RegisteredModel, entry};
@@ -64,6 +65,7 @@ pub fn all() -> Vec<Fmu> {
         Fmu::of::<oscillator::Model>("oscillator-fmu"),
         Fmu::of::<gear_transmission::Model>("gear-transmission-fmu"),
         Fmu::of::<locomotive_track::Model>("locomotive-track-fmu"),
+        Fmu::of::<traction_motor::Model>("traction-motor-fmu"),
     ]
 }
 

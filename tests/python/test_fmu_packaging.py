@@ -10,6 +10,7 @@
   runs on unchanged, and fmi2DoStep(0, 1e9) refused at once.
 """
 
+import math
 import os
 import re
 import shutil
@@ -21,6 +22,7 @@ from pathlib import Path
 
 import pytest
 from fmpy import extract, read_model_description
+from fmpy.validation import validate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import (
     FMU2Slave,
@@ -34,7 +36,19 @@ from fmpy import calloc, free
 
 ROOT = Path(__file__).resolve().parents[2]
 FMU_DIR = ROOT / "target" / "fmu"
-MODELS = ["Oscillator", "GearTransmission", "LocomotiveTrack"]
+LOCOGEAR = ROOT / "target" / "release" / "locogear"
+
+
+def fmu_list():
+    """The model identifiers of `locogear fmu list` (the one FMU list, locogear::fmus::all())."""
+    assert LOCOGEAR.is_file(), f"{LOCOGEAR} missing: run tools/build-fmus"
+    listing = subprocess.run(
+        [str(LOCOGEAR), "fmu", "list"], check=True, capture_output=True, text=True
+    ).stdout
+    return [line.split()[0] for line in listing.splitlines() if line.strip()]
+
+
+MODELS = fmu_list()
 # manylinux2014 (PEP 599): glibc 2.17.
 MAX_GLIBC = (2, 17)
 MAX_BYTES = 3 * 1024 * 1024
@@ -189,6 +203,7 @@ def outputs(slave):
             {"gear_speed": 44.4, "motor_torque": 2000.0},
         ),
         ("LocomotiveTrack", "drive[1].gear_force_x", {}),
+        ("TractionMotor", "torque_demand", {"torque_demand": 2070.0, "rotor_speed": 231.88}),
     ],
 )
 def test_nan_input_is_refused_and_a_restored_state_runs_on_unchanged(model, input_name, start):
@@ -237,4 +252,32 @@ def test_a_step_of_1e9_s_is_refused_at_once_naming_the_limit(model):
         s.fmu.doStep(0.0, 1e9)
     errors = s.errors()
     assert len(errors) == 1 and "max_communication_step = 1 s" in errors[0], errors
+    s.close()
+
+
+def test_traction_motor_validates_and_its_lag_matches_the_closed_form_under_fmpy():
+    # fmpy's validator finds nothing; under fmpy's FMU2Slave the torque lag follows
+    # T(t) = T_d + (T0 - T_d) exp(-t / tau) (docs/model.md section 13; tau = 5 ms by default),
+    # the first step seating the lag at T0 (the start rule).
+    path = fmu_path("TractionMotor")
+    assert validate_fmu(str(path)) == []
+    s = Slave("TractionMotor")
+    t0, td, tau, h = 1000.0, 5000.0, 5e-3, 1e-4
+    s.start(
+        **{
+            "inverter.ripple_6": 0.0,
+            "inverter.ripple_12": 0.0,
+            "torque_demand": t0,
+            "rotor_speed": 200.0,
+        }
+    )
+    s.fmu.doStep(0.0, h)
+    assert s.get(["airgap_torque"]) == [t0]
+    s.set("torque_demand", td)
+    worst = 0.0
+    for k in range(1, 100):
+        s.fmu.doStep(k * h, h)
+        exact = td + (t0 - td) * math.exp(-k * h / tau)
+        worst = max(worst, abs(s.get(["airgap_torque"])[0] - exact))
+    assert worst < 1e-9 * td, worst
     s.close()
