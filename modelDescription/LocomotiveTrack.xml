@@ -1,12 +1,33 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LocomotiveTrack" guid="{51aaa1f5-50a5-5c20-022d-352dc464ce44}" description="Bo-Bo locomotive on Zhai's ballasted track with rail irregularity; the four traction drives are external (drive[k] connectors)" version="0.1.0" license="MIT" generationTool="locogear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LocomotiveTrack" guid="{e0abfb60-fe35-50e5-893f-fac86dc01ff9}" description="Bo-Bo locomotive on Zhai's ballasted track with rail irregularity; the four traction drives are external (drive[k] connectors)" version="0.1.0" license="MIT" generationTool="locogear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LocomotiveTrack" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="kg/m">
+      <BaseUnit kg="1" m="-1"/>
     </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -16,6 +37,9 @@
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m4">
+      <BaseUnit m="4"/>
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
@@ -64,6 +88,159 @@
     </ScalarVariable>
     <ScalarVariable name="irregularity.seed" valueReference="8" description="Seed of the irregularity's random phases, &gt;= 0 (default 2019)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2147483647" start="2019"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.carbody_mass" valueReference="10" description="Car body mass (default 59,364 kg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1000.0" max="500000.0" start="59364.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.carbody_pitch_inertia" valueReference="11" description="Car body pitch inertia about its centre of gravity (default 1.723e6 kg.m2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1000.0" max="100000000.0" start="1723000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.bogie_mass" valueReference="12" description="Bogie frame mass (default 5,631 kg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="100.0" max="100000.0" start="5631.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.bogie_pitch_inertia" valueReference="13" description="Bogie frame pitch inertia (default 9,487 kg.m2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="10.0" max="1000000.0" start="9487.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.wheelset_mass" valueReference="14" description="Wheelset mass, gear included (default 1,844 kg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="100.0" max="20000.0" start="1844.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.wheelset_spin_inertia" valueReference="15" description="Wheelset spin inertia, gear included (default 120 kg.m2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1.0" max="10000.0" start="120.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.motor_mass" valueReference="16" description="Traction motor housing mass, rotor included (default 2,800 kg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="10.0" max="20000.0" start="2800.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.motor_pitch_inertia" valueReference="17" description="Motor housing pitch inertia about its centre of gravity (default 300 kg.m2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1.0" max="10000.0" start="300.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.half_bogie_spacing" valueReference="18" description="Half distance between the bogie centres l_c (default 5.73 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.5" max="20.0" start="5.73"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.half_wheelbase" valueReference="19" description="Half wheelbase of a bogie l_w (default 1.50 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.3" max="5.0" start="1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.wheel_radius" valueReference="20" description="Wheel rolling radius R, of the bodies and of the contact (default 0.625 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.1" max="2.0" start="0.625"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.primary_vertical_stiffness" valueReference="21" description="Primary vertical stiffness per wheelset (default 4.8e6 N/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="10000.0" max="10000000000.0" start="4800000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.primary_vertical_damping" valueReference="22" description="Primary vertical damping per wheelset (default 6.0e4 N.s/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="10000000.0" start="60000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.primary_longitudinal_stiffness" valueReference="23" description="Primary longitudinal (axle-box positioning) stiffness per wheelset (default 2.0e7 N/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="10000.0" max="10000000000.0" start="20000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.primary_longitudinal_damping" valueReference="24" description="Primary longitudinal damping per wheelset (default 2.0e4 N.s/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="10000000.0" start="20000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary_vertical_stiffness" valueReference="25" description="Secondary vertical stiffness per bogie (default 1.77e6 N/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="10000.0" max="10000000000.0" start="1770000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary_vertical_damping" valueReference="26" description="Secondary vertical damping per bogie (default 9.0e4 N.s/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="10000000.0" start="90000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary_longitudinal_stiffness" valueReference="27" description="Secondary longitudinal (traction rod) stiffness per bogie (default 1.0e7 N/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="10000.0" max="10000000000.0" start="10000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary_longitudinal_damping" valueReference="28" description="Secondary longitudinal (traction rod bush) damping per bogie (default 5.0e4 N.s/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="10000000.0" start="50000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.nose_stiffness" valueReference="29" description="Motor nose (suspension link) vertical stiffness (default 5.0e6 N/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="10000.0" max="10000000000.0" start="5000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.nose_damping" valueReference="30" description="Motor nose damping (default 2.0e4 N.s/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="10000000.0" start="20000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.bearing_stiffness" valueReference="31" description="Motor suspension bearing stiffness at the axle, x and z (default 1.0e9 N/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="100000.0" max="100000000000.0" start="1000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.bearing_damping" valueReference="32" description="Motor suspension bearing damping, x and z (default 2.0e4 N.s/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="10000000.0" start="20000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.carbody_cg_height" valueReference="33" description="Height of the car body centre of gravity above the rail (default 1.95 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.1" max="5.0" start="1.95"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.bogie_cg_height" valueReference="34" description="Height of the bogie frame centre of gravity above the rail (default 0.80 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.1" max="3.0" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.traction_rod_height" valueReference="35" description="Height of the traction rods above the rail (default 0.60 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.05" max="3.0" start="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.coupler_height" valueReference="36" description="Height of the coupler above the rail (default 0.88 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.1" max="3.0" start="0.88"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.coupler_behind_cg" valueReference="37" description="Distance of the rear coupler behind the car body centre of gravity (default 10.5 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.1" max="30.0" start="10.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.motor_cg_from_axle" valueReference="38" description="Motor centre of gravity from the axle along the line of centres (default 0.40 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.01" max="3.0" start="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.nose_from_axle" valueReference="39" description="Motor nose from the axle along the line of centres; beyond the gear centre distance, below the wheelbase (default 0.95 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.01" max="5.0" start="0.95"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.rail_youngs_modulus" valueReference="40" description="Young's modulus of the rail steel (default 2.059e11 Pa)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="10000000000.0" max="1000000000000.0" start="205900000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.rail_second_moment" valueReference="41" description="Second moment of area of the rail section (default 3.217e-5 m4, 60 kg/m rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m4" min="1e-7" max="0.001" start="3.217e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.rail_mass_per_length" valueReference="42" description="Rail mass per unit length (default 60.64 kg/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m" min="10.0" max="200.0" start="60.64"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.sleeper_spacing" valueReference="43" description="Sleeper spacing (default 0.6 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.3" max="1.5" start="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.sleeper_mass" valueReference="44" description="Sleeper mass carried by one rail, half a sleeper (default 125.5 kg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="10.0" max="1000.0" start="125.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.pad_stiffness" valueReference="45" description="Rail pad and fastening vertical stiffness (default 6.5e7 N/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1000000.0" max="10000000000.0" start="65000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.pad_damping" valueReference="46" description="Rail pad vertical damping (default 7.5e4 N.s/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="10000000.0" start="75000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.ballast_mass" valueReference="47" description="Vibrating ballast mass under one sleeper end (default 531.4 kg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="10.0" max="5000.0" start="531.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.ballast_stiffness" valueReference="48" description="Ballast vertical stiffness (default 1.3775e8 N/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1000000.0" max="10000000000.0" start="137750000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.ballast_damping" valueReference="49" description="Ballast vertical damping (default 5.88e4 N.s/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="10000000.0" start="58800.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.ballast_shear_stiffness" valueReference="50" description="Shear stiffness between neighbouring ballast blocks, 0 for none (default 7.84e7 N/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0.0" max="10000000000.0" start="78400000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.ballast_shear_damping" valueReference="51" description="Shear damping between neighbouring ballast blocks (default 8.0e4 N.s/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="10000000.0" start="80000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.subgrade_stiffness" valueReference="52" description="Subgrade stiffness under one ballast block (default 7.75e7 N/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1000000.0" max="10000000000.0" start="77500000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.subgrade_damping" valueReference="53" description="Subgrade damping under one ballast block (default 3.115e4 N.s/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="10000000.0" start="31150.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.window_attenuation" valueReference="54" description="Moving window only: amplitude left of a rail wave after its round trip to the window's end, which sets the window's margins (default 1e-3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1e-12" max="0.5" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.rail_head_transverse_radius" valueReference="60" description="Transverse radius of the rail head crown (default 0.3 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.01" max="10.0" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.youngs_modulus" valueReference="61" description="Young's modulus of wheel and rail steel in the Hertz contact (default 2.059e11 Pa)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="10000000000.0" max="1000000000000.0" start="205900000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.poisson_ratio" valueReference="62" description="Poisson's ratio of wheel and rail steel (default 0.3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="0.5" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.adhesion_coefficient" valueReference="63" description="Adhesion coefficient mu of the creep force limit mu N (default 0.3, dry rail)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.creep_reference_speed" valueReference="64" description="Speed that regularises the creepage denominator near standstill (default 1 m/s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.001" max="10.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.contacts_per_wheelset" valueReference="65" description="Wheel-rail contacts lumped into one wheelset: 2 (both wheels, default) or 1 (half vehicle)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="drive[1].gear_force_x" valueReference="100" description="Mesh force on the gear centre (axle), x" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
@@ -362,47 +539,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies=""/>
-      <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
       <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
@@ -413,13 +549,13 @@
       <Unknown index="73" dependencies=""/>
       <Unknown index="74" dependencies=""/>
       <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
       <Unknown index="81" dependencies=""/>
       <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
       <Unknown index="88" dependencies=""/>
       <Unknown index="89" dependencies=""/>
       <Unknown index="90" dependencies=""/>
@@ -437,51 +573,51 @@
       <Unknown index="102" dependencies=""/>
       <Unknown index="103" dependencies=""/>
       <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
+      <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="138" dependencies=""/>
+      <Unknown index="139" dependencies=""/>
+      <Unknown index="140" dependencies=""/>
+      <Unknown index="141" dependencies=""/>
+      <Unknown index="142" dependencies=""/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="144" dependencies=""/>
+      <Unknown index="145" dependencies=""/>
+      <Unknown index="146" dependencies=""/>
+      <Unknown index="147" dependencies=""/>
+      <Unknown index="148" dependencies=""/>
+      <Unknown index="149" dependencies=""/>
+      <Unknown index="150" dependencies=""/>
+      <Unknown index="151" dependencies=""/>
+      <Unknown index="152" dependencies=""/>
+      <Unknown index="153" dependencies=""/>
+      <Unknown index="154" dependencies=""/>
+      <Unknown index="155" dependencies=""/>
+      <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
       <Unknown index="66"/>
       <Unknown index="67"/>
       <Unknown index="68"/>
@@ -492,13 +628,13 @@
       <Unknown index="73"/>
       <Unknown index="74"/>
       <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
       <Unknown index="81"/>
       <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
       <Unknown index="88"/>
       <Unknown index="89"/>
       <Unknown index="90"/>
@@ -516,8 +652,49 @@
       <Unknown index="102"/>
       <Unknown index="103"/>
       <Unknown index="104"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

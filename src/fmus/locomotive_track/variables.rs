@@ -1,11 +1,12 @@
-//! The LocomotiveTrack variables and their value references, by block: parameters 1..=9; drive
+//! The LocomotiveTrack variables and their value references, by block: parameters 1..=9 (run and
+//! line), 10..=39 (vehicle), 40..=54 (track), 60..=65 (contact); drive
 //! `k` (1-based) from `100 k`: its inputs at `+0..+4`, its outputs at `+10..+20`, the measured
 //! responses of wheelset/motor `k` at `+30..+35`; the body responses from 1000.
 
 use crate::fmi::Variable;
 use crate::vehicle::dofs::AXLES;
 
-// Parameters 1..=9 (declared in `super::parameters`).
+// Parameters 1..=65 (declared in `super::parameters`).
 
 /// Value reference of the initial speed (m/s).
 pub const VR_SPEED: u32 = 1;
@@ -25,6 +26,18 @@ pub const VR_CLASS: u32 = 7;
 pub const VR_SEED: u32 = 8;
 /// Value reference of the end margin of the track (m).
 pub const VR_END_MARGIN: u32 = 9;
+
+/// First value reference of the vehicle parameters `vehicle.*` (10..=39, in the order of
+/// [`crate::vehicle::VehicleParams`]).
+pub const VR_VEHICLE: u32 = 10;
+/// First value reference of the track parameters `track.*` (40..=54, in the order of
+/// [`crate::track::TrackParams`]; `track.mode_ratio` and `track.end_margin` keep 5 and 9).
+pub const VR_TRACK: u32 = 40;
+/// First value reference of the contact parameters `contact.*` (60..=64, in the order of
+/// [`crate::contact::ContactParams`]; the wheel radius is `vehicle.wheel_radius`).
+pub const VR_CONTACT: u32 = 60;
+/// Value reference of `contact.contacts_per_wheelset` (Integer).
+pub const VR_CONTACTS_PER_WHEELSET: u32 = 65;
 
 // Drive blocks from 100.
 
