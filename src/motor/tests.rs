@@ -141,17 +141,29 @@ fn the_rates_are_the_derivatives_of_the_outputs() {
 
 #[test]
 fn bad_parameters_are_refused_by_name() {
-    let mut p = MotorParams::default();
-    p.time_constant_s = 0.0;
-    assert_eq!(
-        TractionMotor::new(p).unwrap_err().field,
-        "motor.time_constant_s"
-    );
-    let mut p = MotorParams::default();
-    p.pole_pairs = 0;
-    assert_eq!(TractionMotor::new(p).unwrap_err().field, "motor.pole_pairs");
-    let mut p = MotorParams::default();
-    p.ripple_12_fraction = -0.1;
-    let e = TractionMotor::new(p).unwrap_err();
-    assert_eq!(e.field, "motor.ripple_12_fraction");
+    for (p, field) in [
+        (
+            MotorParams {
+                time_constant_s: 0.0,
+                ..MotorParams::default()
+            },
+            "motor.time_constant_s",
+        ),
+        (
+            MotorParams {
+                pole_pairs: 0,
+                ..MotorParams::default()
+            },
+            "motor.pole_pairs",
+        ),
+        (
+            MotorParams {
+                ripple_12_fraction: -0.1,
+                ..MotorParams::default()
+            },
+            "motor.ripple_12_fraction",
+        ),
+    ] {
+        assert_eq!(TractionMotor::new(p).unwrap_err().field, field);
+    }
 }
