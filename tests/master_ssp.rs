@@ -76,6 +76,7 @@ fn structure(x0_a: f64) -> SystemStructure {
         },
         start_time_s: Some(0.0),
         stop_time_s: Some(2.0),
+        units: vec![],
     }
 }
 

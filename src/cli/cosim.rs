@@ -1,4 +1,7 @@
-//! `locogear cosim`: the locomotive system of an `.ssp` run by locogear's co-simulation master.
+//! `locogear cosim`: an `.ssp` system run by locogear's co-simulation master. A system with the
+//! locomotive (components `LocomotiveTrack` and `drive1`..`drive4`) writes the standalone solver's
+//! channels (the locomotive view); any other system, or any run with `--record` or `--set`, writes
+//! the chosen `component.variable` columns (default: every output) as the run produces them.
 
 use std::io::{BufWriter, IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -12,7 +15,8 @@ use crate::cli::limits::UnpackArgs;
 use crate::cli::simulate::write_channels_csv;
 use locogear::cosim::system::{GEAR_FMU, LOCOMOTIVE_FMU};
 use locogear::cosim::{
-    ComponentIo, CosimControl, CosimError, CosimOptions, run_cosim_recording_io, run_cosim_with,
+    ComponentIo, CosimControl, CosimError, CosimOptions, SystemRunOptions, run_cosim_recording_io,
+    run_cosim_with,
 };
 use locogear::master::{Algorithm, Value};
 
@@ -34,24 +38,34 @@ pub struct Args {
     /// folders above it.
     #[arg(long, value_name = "FILE")]
     ssp: Option<PathBuf>,
-    /// Communication step (s); the FMUs sub-step internally at the scenario step.
-    #[arg(long, default_value_t = 2e-5)]
-    step: f64,
+    /// Communication step (s); the FMUs sub-step internally at the scenario step. Default: 2e-5 s
+    /// for the locomotive, else the smallest DefaultExperiment stepSize of the system's FMUs.
+    #[arg(long)]
+    step: Option<f64>,
     /// Algorithm: interpolated (the drives step first, LocomotiveTrack follows their mesh forces
     /// sub-step by sub-step through their output derivatives: the accurate one, see
     /// docs/cosimulation.md), jacobi or gauss-seidel (zero-order hold; LocomotiveTrack first,
     /// then drive1..drive4).
     #[arg(long, default_value = "interpolated")]
     algorithm: String,
-    /// Stop time (s).
-    #[arg(long, default_value_t = 1.0)]
-    stop: f64,
+    /// Stop time (s). Default: the SSD's DefaultExperiment stopTime, else 1 s.
+    #[arg(long)]
+    stop: Option<f64>,
     /// Crack depth on drive 1's pinion (mm), overriding the package's parameter set.
     #[arg(long, allow_hyphen_values = true)]
     crack_depth: Option<f64>,
-    /// Output sample rate (Hz) of responses.csv.
-    #[arg(long, default_value_t = 5000.0)]
-    sample_rate: f64,
+    /// Output sample rate (Hz) of responses.csv. Default: 5000 Hz for the locomotive, else every
+    /// communication point.
+    #[arg(long)]
+    sample_rate: Option<f64>,
+    /// Record these variables (`component.variable`, e.g. `drive1.mesh_force`) as the columns of
+    /// responses.csv instead of the default (the locomotive's channels, else every output).
+    #[arg(long, num_args = 1.., value_name = "COMPONENT.VARIABLE")]
+    record: Vec<String>,
+    /// Set a start value or parameter before initialisation, overriding the package's bindings
+    /// (`component.variable=value`: a number, true/false, or text). Repeatable.
+    #[arg(long, value_name = "COMPONENT.VARIABLE=VALUE")]
+    set: Vec<String>,
     /// Output folder for responses.csv and summary.json.
     #[arg(long, default_value = "out/cosim")]
     out: PathBuf,
@@ -260,6 +274,145 @@ fn cosim_error(e: CosimError, interrupt: &Interrupt) -> anyhow::Error {
     }
 }
 
+/// Whether the package's SystemStructure.ssd has the locomotive's components (LocomotiveTrack and
+/// drive1..drive4); reads the SSD only, unpacking nothing else.
+fn has_locomotive(path: &Path) -> anyhow::Result<bool> {
+    use std::io::Read;
+    let file =
+        std::fs::File::open(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let mut zip = zip::ZipArchive::new(std::io::BufReader::new(file))
+        .map_err(|e| BadInput(format!("{}: not a zip archive: {e}", path.display())))?;
+    let mut entry = zip.by_name("SystemStructure.ssd").map_err(|_| {
+        BadInput(format!(
+            "{}: no SystemStructure.ssd in the package",
+            path.display()
+        ))
+    })?;
+    let mut xml = String::new();
+    // The SSD is text of a few hundred kB at most; the unpack budget bounds the real read.
+    (&mut entry)
+        .take(64 << 20)
+        .read_to_string(&mut xml)
+        .with_context(|| format!("reading SystemStructure.ssd of {}", path.display()))?;
+    let ssd = locogear::master::ssp::read_ssd(&xml)?;
+    let names: Vec<&str> = ssd
+        .system
+        .components
+        .iter()
+        .map(|c| c.name.as_str())
+        .collect();
+    Ok(names.contains(&locogear::cosim::system::LOCOMOTIVE)
+        && (1..=locogear::cosim::system::DRIVES)
+            .all(|k| names.contains(&locogear::cosim::system::drive_name(k).as_str())))
+}
+
+/// `component.variable=value`: true/false as Boolean, a whole number as Integer (set as a Real
+/// on a Real variable), another number as Real, anything else as String.
+fn parse_set(text: &str) -> anyhow::Result<(String, Value)> {
+    let (name, value) = text
+        .split_once('=')
+        .ok_or_else(|| BadInput(format!("--set {text:?}: must be component.variable=value")))?;
+    let value = value.trim();
+    let parsed = match value {
+        "true" => Value::Boolean(true),
+        "false" => Value::Boolean(false),
+        _ => match (value.parse::<i32>(), value.parse::<f64>()) {
+            (Ok(i), _) => Value::Integer(i),
+            (_, Ok(x)) if x.is_finite() => Value::Real(x),
+            _ => Value::String(value.to_string()),
+        },
+    };
+    Ok((name.trim().to_string(), parsed))
+}
+
+/// The general run: the chosen columns (default every output) streamed to responses.csv.
+fn run_general(
+    args: &Args,
+    algorithm: Algorithm,
+    ssp: &Path,
+    interrupt: &Interrupt,
+) -> anyhow::Result<()> {
+    for (given, flag) in [
+        (args.crack_depth.is_some(), "--crack-depth"),
+        (args.compare, "--compare"),
+        (args.record_fmu_io.is_some(), "--record-fmu-io"),
+    ] {
+        if given {
+            return Err(BadInput(format!(
+                "{flag} needs the locomotive system (components LocomotiveTrack and \
+                 drive1..drive4) and the locomotive's channels (no --record or --set); {} is \
+                 run as a general system",
+                ssp.display()
+            ))
+            .into());
+        }
+    }
+    let options = SystemRunOptions {
+        ssp: ssp.to_path_buf(),
+        step_s: args.step,
+        stop_s: args.stop,
+        algorithm,
+        sample_rate_hz: args.sample_rate,
+        record: args.record.clone(),
+        start_values: args
+            .set
+            .iter()
+            .map(|s| parse_set(s))
+            .collect::<anyhow::Result<_>>()?,
+    };
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("cannot create {}", args.out.display()))?;
+    let path = args.out.join("responses.csv");
+    let file =
+        std::fs::File::create(&path).with_context(|| format!("cannot write {}", path.display()))?;
+    let cancelled = || interrupt.is_set();
+    let control = CosimControl {
+        unpack: args.unpack.budget(),
+        cancelled: &cancelled,
+    };
+    let prepared = locogear::cosim::general::prepare(&options, &control)
+        .map_err(|e| cosim_error(e, interrupt))?;
+    let names: Vec<String> = prepared.columns.iter().map(|c| c.name.clone()).collect();
+    let units: Vec<&str> = prepared.columns.iter().map(|c| c.unit.as_str()).collect();
+    let mut sink = locogear::simulate::CsvChannelWriter::new(file, &names, &units)
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    let summary = prepared
+        .run(&control, &mut sink, &mut |_| {})
+        .map_err(|e| cosim_error(e, interrupt))?;
+    interrupt.check()?;
+    let timings = &summary.result.timings;
+    let json = serde_json::json!({
+        "system": ssp.display().to_string(),
+        "simulated_s": summary.stop_s,
+        "communication_step_s": summary.step_s,
+        "algorithm": algorithm.to_string(),
+        "gauss_seidel_order": summary.order,
+        "columns": summary.columns.iter().map(|c| serde_json::json!({"name": c.name, "unit": c.unit})).collect::<Vec<_>>(),
+        "initialization_s": timings.initialization_s,
+        "stepping_s": timings.stepping_s,
+        "master_share": timings.master_share(),
+        "component_do_step_s": timings.components.iter().map(|c| (c.name.clone(), c.do_step_s)).collect::<Vec<_>>(),
+        "component_exchange_s": timings.components.iter().map(|c| (c.name.clone(), c.exchange_s)).collect::<Vec<_>>(),
+    });
+    std::fs::write(
+        args.out.join("summary.json"),
+        serde_json::to_string_pretty(&json)?,
+    )?;
+    println!(
+        "co-simulated {} components for {} s, step {} s, {} (order {}), {} columns, master \
+         share {:.1} %; wrote {}",
+        timings.components.len(),
+        summary.stop_s,
+        summary.step_s,
+        algorithm,
+        summary.order.join(", "),
+        summary.columns.len(),
+        100.0 * timings.master_share(),
+        args.out.display()
+    );
+    Ok(())
+}
+
 /// Run the command.
 pub fn run(args: Args) -> anyhow::Result<()> {
     let algorithm: Algorithm = args.algorithm.parse().map_err(|_| {
@@ -271,13 +424,19 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     // Installed before anything is unpacked, so that no folder can outlive a signal.
     let interrupt = Interrupt::install()?;
     let system = system_package(args.ssp.as_deref())?;
+    let locomotive = args.record.is_empty() && args.set.is_empty() && has_locomotive(&system.path)?;
+    if !locomotive {
+        return run_general(&args, algorithm, &system.path, &interrupt);
+    }
+    let stop_s = args.stop.unwrap_or(1.0);
+    let sample_rate = args.sample_rate.unwrap_or(5000.0);
     let options = CosimOptions {
         ssp: system.path.clone(),
-        step_s: args.step,
+        step_s: args.step.unwrap_or(2e-5),
         algorithm,
-        stop_s: args.stop,
+        stop_s,
         crack_depth_mm: args.crack_depth,
-        sample_rate_hz: args.sample_rate,
+        sample_rate_hz: sample_rate,
         scenario: locogear::simulate::Scenario::default(),
     };
     let bar = if std::io::stderr().is_terminal() {
@@ -314,8 +473,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let mut summary = serde_json::to_value(&result.summary)?;
     if args.compare {
         let mut scenario = options.scenario.clone();
-        scenario.duration_s = args.stop;
-        scenario.sample_rate_hz = args.sample_rate;
+        scenario.duration_s = stop_s;
+        scenario.sample_rate_hz = sample_rate;
         if let Some(mm) = args.crack_depth {
             scenario.crack.depth_mm = mm;
         }
@@ -324,7 +483,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             &result.channels,
             &standalone.channels,
             &locogear::cosim::COMPARED_CHANNELS,
-            0.5 * args.stop,
+            0.5 * stop_s,
         )?;
         for c in &compared {
             println!(

@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use locogear::master::ssp::SspPackage;
-use locogear::master::{Fmu, UnpackBudget};
+use locogear::master::{Causality, Fmu, UnpackBudget, VarRef};
 
 use super::BadInput;
 use super::interrupt::Interrupt;
@@ -33,25 +33,83 @@ fn is_ssp_package(path: &Path) -> bool {
         && zip.index_for_name("modelDescription.xml").is_none()
 }
 
-/// The components of an SSP package, then every FMU of it loaded as `cosim` loads them.
+/// The components of an SSP package (every FMU loaded as `cosim` loads them), its connections
+/// (with the unit conversion the master applies) and the inputs no connection feeds (they keep
+/// their start value), and the Gauss–Seidel order.
 fn ssp_info(path: &Path, budget: &UnpackBudget, interrupt: &Interrupt) -> anyhow::Result<()> {
     let package = SspPackage::open_with(path, budget)?;
-    let system = &package.ssd.system;
-    println!(
-        "{} is an SSP package (fmu-info takes one FMU; these are the FMUs of its system {:?}):",
-        path.display(),
-        system.name
-    );
-    println!("{:<20} {:<40} connectors", "component", "source");
-    for c in &system.components {
-        println!("{:<20} {:<40} {}", c.name, c.source, c.connectors.len());
-    }
-    package.load_system()?;
+    let ssd = &package.ssd.system;
+    let system = package.load_system()?;
     interrupt.check()?;
     println!(
-        "all {} components load ({} connections)",
-        system.components.len(),
-        system.connections.len()
+        "{} is an SSP package (system {:?}): all {} components load ({} connections)",
+        path.display(),
+        ssd.name,
+        ssd.components.len(),
+        ssd.connections.len()
+    );
+    println!();
+    println!(
+        "{:<20} {:<24} {:<40} connectors",
+        "component", "model", "source"
+    );
+    for c in &ssd.components {
+        let model = system
+            .fmu(&c.name)
+            .map_or("-", |f| f.model_description().model_name.as_str());
+        println!(
+            "{:<20} {:<24} {:<40} {}",
+            c.name,
+            model,
+            c.source,
+            c.connectors.len()
+        );
+    }
+    println!();
+    println!("connections (output -> input):");
+    for c in system.connections() {
+        let unit = |v: &VarRef| system.unit_of(v).map_or("-".to_string(), |u| u.name);
+        let conversion = system.conversion(&c.to).map_or(String::new(), |k| {
+            format!("  converted: x {} + {}", k.scale, k.offset)
+        });
+        println!(
+            "  {} [{}] -> {} [{}]{conversion}",
+            c.from,
+            unit(&c.from),
+            c.to,
+            unit(&c.to)
+        );
+    }
+    println!();
+    println!("unconnected inputs (they keep their start value):");
+    let mut none = true;
+    for name in system.component_names() {
+        let Some(fmu) = system.fmu(name) else {
+            continue;
+        };
+        for v in &fmu.model_description().variables {
+            let var = VarRef::new(name, v.name.clone());
+            if v.causality != Causality::Input || system.connections().iter().any(|c| c.to == var) {
+                continue;
+            }
+            none = false;
+            let start = system
+                .start_values()
+                .iter()
+                .find(|(s, _)| *s == var)
+                .map(|(_, value)| value.clone())
+                .or_else(|| v.start.clone())
+                .map_or("-".to_string(), |x| x.to_string());
+            println!("  {var} = {start}");
+        }
+    }
+    if none {
+        println!("  (none)");
+    }
+    println!();
+    println!(
+        "Gauss-Seidel order: {}",
+        system.gauss_seidel_order().join(", ")
     );
     Ok(())
 }

@@ -58,6 +58,11 @@ pub struct Args {
     /// Model that runs the cases: `standalone` (monolithic) or `cosim` (FMU co-simulation).
     #[arg(long, value_name = "standalone|cosim", default_value = "standalone")]
     pub solver: Solver,
+    /// Run the cases by co-simulation of this system package (implies `--solver cosim`): any
+    /// `.ssp` that contains the locomotive (components LocomotiveTrack and drive1..drive4), e.g.
+    /// systems/locomotive-motors.ssp with the traction motors.
+    #[arg(long, value_name = "FILE.ssp")]
+    pub system: Option<PathBuf>,
     /// Seed of the class 6 irregularity shared by every case.
     #[arg(long, value_name = "N")]
     pub seed: Option<u64>,
@@ -181,7 +186,12 @@ pub fn flags(args: &Args) -> StudyFlags {
 
 /// The study settings of the flags ([`StudyFlags::config`], shared with the Python package).
 pub fn config(args: &Args) -> anyhow::Result<StudyConfig> {
-    flags(args).config().map_err(|e| BadInput(e.0).into())
+    let mut cfg = flags(args).config().map_err(|e| BadInput(e.0))?;
+    if let Some(system) = &args.system {
+        cfg.solver = Solver::Cosim;
+        cfg.system = Some(system.clone());
+    }
+    Ok(cfg)
 }
 
 /// The studies of the command: one, or both scenarios of the paper preset with their folders.

@@ -5,19 +5,23 @@
 //! - [`system`]: the SystemStructure.ssd of the reference system (components, connections, the
 //!   parameter set that cracks drive 1), written into `systems/locomotive.ssp` with the FMUs by
 //!   `tools/build-fmus`;
+//! - [`general`]: runs any `.ssp` (components, connections with unit conversion, parameter
+//!   bindings, start values) and streams the chosen `component.variable` columns;
 //! - [`run`]: runs an `.ssp` at a fixed communication step (Jacobi or Gauss–Seidel) and returns
 //!   the channels of the standalone solver, so that `locogear cosim` and `locogear simulate`
 //!   write the same `responses.csv` columns.
 
 pub mod compare;
+pub mod general;
 pub mod run;
 pub mod system;
 
 pub use compare::{
     COMPARED_CHANNELS, CompareError, PointComparison, compare_channel, compare_channels,
 };
+pub use general::{Column, SystemRunOptions, SystemRunSummary, run_system};
 pub use run::{
-    ComponentIo, CosimControl, CosimError, CosimOptions, CosimResult, CosimSummary, run_cosim,
-    run_cosim_recording_io, run_cosim_with,
+    ComponentIo, CosimControl, CosimError, CosimOptions, CosimResult, CosimSummary,
+    locomotive_view, run_cosim, run_cosim_recording_io, run_cosim_with,
 };
 pub use system::locomotive_system;

@@ -1,15 +1,18 @@
 //! Running the locomotive system of an `.ssp` with locogear's master, and turning the recording
-//! into the channels of the standalone solver (same names, same units).
+//! into the channels of the standalone solver (same names, same units): a view on the general
+//! run of [`super::general`] (the same package loading, stepping loop and cancellation), whose
+//! recorded variables are the sources of the channels ([`locomotive_view`]).
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Instant;
 
 use serde::Serialize;
 
+use super::general::{self, Column, master_err, open_system};
 use super::system::{LOCOMOTIVE, drive_name};
 use crate::InputError;
 use crate::fmus::gear_transmission as gt;
-use crate::master::ssp::{SspError, SspPackage};
+use crate::master::ssp::SspError;
 use crate::master::{
     Algorithm, MasterError, Recording, RunConfig, System, Timings, UnpackBudget, Value, VarRef,
 };
@@ -90,6 +93,9 @@ pub enum CosimError {
     /// A channel of the standalone solver is an output of no component.
     #[error("channel {0} is not an output of LocomotiveTrack nor of a drive's GearTransmission")]
     MissingChannel(String),
+    /// The recorded rows could not be written.
+    #[error("cannot write the recorded rows: {0}")]
+    Output(String),
 }
 
 /// Channels, timings and figures of one co-simulation.
@@ -125,7 +131,7 @@ pub struct CosimSummary {
 }
 
 fn boxed(e: MasterError) -> CosimError {
-    CosimError::Master(Box::new(e))
+    master_err(e)
 }
 
 /// Where channel `name` of the standalone solver comes from: LocomotiveTrack's output of the same
@@ -149,11 +155,24 @@ fn channel_source(system: &System, name: &str) -> Result<VarRef, CosimError> {
     }
 }
 
-fn open_system(ssp: &Path, budget: &UnpackBudget) -> Result<(SspPackage, System), CosimError> {
-    let ssp_err = |source: SspError| CosimError::Ssp(Box::new(source));
-    let package = SspPackage::open_with(ssp, budget).map_err(ssp_err)?;
-    let system = package.load_system().map_err(ssp_err)?;
-    Ok((package, system))
+/// The locomotive view of `system`: the columns of the standalone solver's channels
+/// ([`channel_specs`], same names and units), each the output of LocomotiveTrack of the same name
+/// or, for `drive[k].x`, the output `x` of the component `drive{k}`; `None` when the system has
+/// no component `LocomotiveTrack` or a channel has no source (then the general columns apply).
+pub fn locomotive_view(system: &System) -> Option<Vec<Column>> {
+    if !system.component_names().contains(&LOCOMOTIVE) {
+        return None;
+    }
+    channel_specs()
+        .into_iter()
+        .map(|(name, unit)| {
+            channel_source(system, &name).ok().map(|var| Column {
+                name,
+                var,
+                unit: unit.to_string(),
+            })
+        })
+        .collect()
 }
 
 /// Start values that make the FMUs run `options.scenario`: its speed, train, irregularity and
@@ -210,36 +229,7 @@ fn scenario_start_values(options: &CosimOptions) -> Result<Vec<(VarRef, Value)>,
 }
 
 fn run_config(o: &CosimOptions) -> Result<RunConfig, InputError> {
-    InputError::check_positive("cosim.step_s", o.step_s)?;
-    InputError::check_positive("cosim.stop_s", o.stop_s)?;
-    InputError::check_positive("cosim.sample_rate_hz", o.sample_rate_hz)?;
-    if o.sample_rate_hz * o.step_s > 1.0 + 1e-9 {
-        return Err(InputError::new(
-            "cosim.sample_rate_hz",
-            o.sample_rate_hz,
-            format!("must be at most 1 / step = {} Hz", 1.0 / o.step_s),
-        ));
-    }
-    // Samples only at communication points: 1 / (rate step) must be whole, else the rate written
-    // would not be the rate asked for (8e-5 s at 5 kHz would sample every 2.4e-4 s).
-    let per_sample = 1.0 / (o.sample_rate_hz * o.step_s);
-    let every = per_sample.round().max(1.0);
-    if (per_sample - every).abs() > 1e-6 * every {
-        return Err(InputError::new(
-            "cosim.sample_rate_hz",
-            o.sample_rate_hz,
-            format!(
-                "must be 1 / (n step) for a whole n: the step {} s gives {per_sample} steps per \
-                 sample (nearest rates {} Hz and {} Hz)",
-                o.step_s,
-                1.0 / (per_sample.floor().max(1.0) * o.step_s),
-                1.0 / (per_sample.ceil() * o.step_s)
-            ),
-        ));
-    }
-    let mut config = RunConfig::new(o.stop_s, o.step_s, o.algorithm);
-    config.record_every = every as usize;
-    Ok(config)
+    general::run_config(o.stop_s, o.step_s, o.algorithm, Some(o.sample_rate_hz))
 }
 
 /// One component's exchanged values at every communication point t_0..t_N, for replaying the
@@ -329,7 +319,7 @@ fn series(recording: &Recording, var: &VarRef) -> Result<Vec<f64>, CosimError> {
 
 /// Per-component inputs and outputs from a recording of every communication point. Jacobi sets
 /// each input from its source's output at t_n; Gauss–Seidel from the output at t_{n+1} when the
-/// source is stepped earlier in the order (components step in listing order).
+/// source is stepped earlier in the order ([`System::gauss_seidel_order`]).
 fn component_io(
     system: &System,
     sources: &[VarRef],
@@ -337,7 +327,8 @@ fn component_io(
     algorithm: Algorithm,
 ) -> Result<Vec<ComponentIo>, CosimError> {
     let order = system.component_names();
-    let position = |name: &str| order.iter().position(|n| *n == name);
+    let stepped = system.gauss_seidel_order();
+    let position = |name: &str| stepped.iter().position(|n| *n == name);
     let mut all = Vec::with_capacity(order.len());
     for name in &order {
         let mut inputs = Vec::new();
@@ -421,22 +412,8 @@ fn run(
             system.record(var).map_err(boxed)?;
         }
     }
-    let mut sim = system.start(&config).map_err(boxed)?;
-    let steps = sim.step_count().max(1) as f64;
-    let mut done = 0.0;
-    loop {
-        if (control.cancelled)() {
-            return Err(CosimError::Cancelled {
-                at_s: done * options.step_s,
-            });
-        }
-        if !sim.step().map_err(boxed)? {
-            break;
-        }
-        done += 1.0;
-        progress(done / steps);
-    }
-    let result = sim.finish().map_err(boxed)?;
+    let sim = system.start(&config).map_err(boxed)?;
+    let result = general::step_through(sim, control, progress, &mut |_| Ok(()))?;
     let wall_s = started.elapsed().as_secs_f64();
     let recording = &result.recording;
     let io = if record_io {

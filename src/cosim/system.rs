@@ -175,6 +175,7 @@ pub fn locomotive_system(scenario: &Scenario, crack_depth_m: f64) -> SystemStruc
         },
         start_time_s: Some(0.0),
         stop_time_s: Some(1.0),
+        units: Vec::new(),
     }
 }
 

@@ -6,6 +6,8 @@
 //! - [`System`]: components, parameters and start values, connections, and a fixed-step master
 //!   with Jacobi or Gauss–Seidel order that records outputs and per-component wall time.
 //! - [`ssp`]: read and write SSP 1.0 `SystemStructure.ssd` files and `.ssp` packages.
+//! - [`units`]: unit checks and conversions on connections; [`order`]: the Gauss–Seidel order
+//!   derived from the connections and the declared output dependencies.
 //!
 //! This is the one place besides `src/fmi` where `unsafe` is allowed: the C boundary of the
 //! importer. Every unsafe block states why it holds.
@@ -16,6 +18,8 @@ mod fmu;
 mod library;
 pub mod logger;
 pub mod model_description;
+pub mod order;
+pub mod units;
 
 pub use crate::fmi2_schema::{Value, VarType};
 pub use archive::{ArchiveError, UnpackBudget, UnpackLimits};

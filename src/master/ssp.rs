@@ -22,7 +22,9 @@ use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 
 use super::archive::{self, ArchiveError, UnpackBudget};
 use super::fmu::{Fmu, FmuError};
+use super::model_description::UnitDefinition;
 use super::system::{MasterError, System, VarRef};
+use super::units::{self, DeclaredUnit};
 use crate::fmi2_schema::{Value, VarType};
 
 const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
@@ -80,6 +82,45 @@ pub enum SspError {
     /// The system could not be assembled (unknown variable, bad connection...).
     #[error(transparent)]
     Master(#[from] MasterError),
+    /// A connection of the SSD could not be made (missing component, dangling connector,
+    /// incompatible units...).
+    #[error("{file}: connection {connection}")]
+    Connection {
+        /// File.
+        file: String,
+        /// `startElement.startConnector -> endElement.endConnector`.
+        connection: String,
+        /// Why.
+        source: Box<MasterError>,
+    },
+    /// A parameter binding names a variable the component does not have, or gives a value of the
+    /// wrong type or unit.
+    #[error("{file}: parameter binding of {element}: parameter {parameter:?}: {why}")]
+    Binding {
+        /// File.
+        file: String,
+        /// `component "name"` or `the system "name"`.
+        element: String,
+        /// The parameter's name as written.
+        parameter: String,
+        /// Why.
+        why: String,
+    },
+    /// A component's connector names no variable of its FMU.
+    #[error(
+        "{file}: component {component:?} declares the connector {connector:?}, which is no \
+         variable of its FMU {source_file}"
+    )]
+    Connector {
+        /// File.
+        file: String,
+        /// Component.
+        component: String,
+        /// Connector.
+        connector: String,
+        /// The component's FMU.
+        source_file: String,
+    },
 }
 
 /// Type of a connector, when given.
@@ -180,6 +221,8 @@ pub struct SystemStructure {
     pub start_time_s: Option<f64>,
     /// DefaultExperiment stopTime, s.
     pub stop_time_s: Option<f64>,
+    /// `ssd:Units`: the units the connectors and parameters may use, with their SI BaseUnit.
+    pub units: Vec<UnitDefinition>,
 }
 
 type Attrs = std::collections::HashMap<String, String>;
@@ -325,6 +368,23 @@ impl SsdReader<'_> {
                     end_connector: self.required(&attrs, name, "endConnector")?,
                 };
                 self.ssd.system.connections.push(connection);
+            }
+            ("Units", "Unit") => {
+                let unit = UnitDefinition {
+                    name: self.required(&attrs, "ssc:Unit", "name")?,
+                    base_unit: None,
+                };
+                self.ssd.units.push(unit);
+            }
+            ("Unit", "BaseUnit") => {
+                let base =
+                    units::base_unit_from(|k| attrs.get(k).map(String::as_str)).map_err(|why| {
+                        let unit = self.ssd.units.last().map_or("", |u| u.name.as_str());
+                        self.invalid(format!("ssc:Unit {unit:?}: {why}"))
+                    })?;
+                if let Some(unit) = self.ssd.units.last_mut() {
+                    unit.base_unit = Some(base);
+                }
             }
             ("SystemStructureDescription", "DefaultExperiment") => {
                 self.ssd.start_time_s = self.number(&attrs, "startTime")?;
@@ -605,6 +665,37 @@ pub fn write_ssd(ssd: &SystemStructure) -> String {
         out.end("ssd:Connections");
     }
     out.end("ssd:System");
+    if !ssd.units.is_empty() {
+        out.start("ssd:Units", &[], false);
+        for unit in &ssd.units {
+            out.start("ssc:Unit", &[("name", unit.name.as_str())], false);
+            let base = unit
+                .base_unit
+                .unwrap_or(super::model_description::BaseUnit {
+                    exponents: [0; 8],
+                    factor: 1.0,
+                    offset: 0.0,
+                });
+            let texts: Vec<(&str, String)> = units::BASE_UNIT_NAMES
+                .iter()
+                .zip(base.exponents)
+                .filter(|(_, e)| *e != 0)
+                .map(|(n, e)| (*n, e.to_string()))
+                .chain(
+                    (base.factor != 1.0)
+                        .then(|| ("factor", Value::Real(base.factor).to_xml_text())),
+                )
+                .chain(
+                    (base.offset != 0.0)
+                        .then(|| ("offset", Value::Real(base.offset).to_xml_text())),
+                )
+                .collect();
+            let attrs: Vec<(&str, &str)> = texts.iter().map(|(k, v)| (*k, v.as_str())).collect();
+            out.start("ssc:BaseUnit", &attrs, true);
+            out.end("ssc:Unit");
+        }
+        out.end("ssd:Units");
+    }
     let (start, stop) = (
         ssd.start_time_s.map(|v| Value::Real(v).to_xml_text()),
         ssd.stop_time_s.map(|v| Value::Real(v).to_xml_text()),
@@ -752,14 +843,16 @@ impl SspPackage {
     /// connections, and the parameter bindings as start values (system-level bindings after
     /// component-level ones, so they win, as SSP orders them).
     pub fn load_system(&self) -> Result<System, SspError> {
+        let file = self.source.display().to_string();
         let mut system = System::new();
         let mut loaded: Vec<(PathBuf, Fmu)> = Vec::new();
+        let mut fmus: Vec<Fmu> = Vec::new();
         for component in &self.ssd.system.components {
             if let Some(kind) = &component.component_type
                 && kind != FMU_TYPE
             {
                 return Err(SspError::Unsupported {
-                    file: self.source.display().to_string(),
+                    file: file.clone(),
                     what: format!("component {:?} of type {kind:?}", component.name),
                 });
             }
@@ -778,52 +871,169 @@ impl SspPackage {
                     fmu
                 }
             };
+            if let Some(c) = component
+                .connectors
+                .iter()
+                .find(|c| fmu.model_description().variable(&c.name).is_none())
+            {
+                return Err(SspError::Connector {
+                    file: file.clone(),
+                    component: component.name.clone(),
+                    connector: c.name.clone(),
+                    source_file: component.source.clone(),
+                });
+            }
             system.add_component(&component.name, &fmu)?;
+            fmus.push(fmu);
         }
         for c in &self.ssd.system.connections {
+            let shown = format!(
+                "{}.{} -> {}.{}",
+                c.start_element.as_deref().unwrap_or("<system>"),
+                c.start_connector,
+                c.end_element.as_deref().unwrap_or("<system>"),
+                c.end_connector
+            );
             let (Some(from), Some(to)) = (&c.start_element, &c.end_element) else {
                 return Err(SspError::Unsupported {
-                    file: self.source.display().to_string(),
-                    what: format!(
-                        "connection {}.{} -> {}.{} to the system's own connectors",
-                        c.start_element.as_deref().unwrap_or("<system>"),
-                        c.start_connector,
-                        c.end_element.as_deref().unwrap_or("<system>"),
-                        c.end_connector
-                    ),
+                    file: file.clone(),
+                    what: format!("connection {shown} to the system's own connectors"),
                 });
             };
-            system.connect(
-                VarRef::new(from.clone(), c.start_connector.clone()),
-                VarRef::new(to.clone(), c.end_connector.clone()),
-            )?;
+            let from = VarRef::new(from.clone(), c.start_connector.clone());
+            let to = VarRef::new(to.clone(), c.end_connector.clone());
+            let connection_err = |source: MasterError| SspError::Connection {
+                file: file.clone(),
+                connection: shown.clone(),
+                source: Box::new(source),
+            };
+            let from_unit = self.end_unit(&fmus, &from).map_err(connection_err)?;
+            let to_unit = self.end_unit(&fmus, &to).map_err(connection_err)?;
+            system
+                .connect_in_units(from, to, from_unit, to_unit)
+                .map_err(connection_err)?;
         }
-        for component in &self.ssd.system.components {
+        for (component, fmu) in self.ssd.system.components.iter().zip(&fmus) {
             for binding in &component.parameter_bindings {
                 for p in &binding.parameters {
                     let name = strip_prefix(&p.name, binding.prefix.as_deref());
-                    apply(
-                        &mut system,
-                        VarRef::new(component.name.clone(), name),
-                        &p.value,
-                    )?;
+                    let var = VarRef::new(component.name.clone(), name);
+                    let element = format!("component {:?}", component.name);
+                    self.bind(&mut system, fmu, var, p, &element)?;
                 }
             }
         }
         for binding in &self.ssd.system.parameter_bindings {
             for p in &binding.parameters {
+                let element = format!("the system {:?}", self.ssd.system.name);
                 let name = strip_prefix(&p.name, binding.prefix.as_deref());
-                let var = split_system_name(&system, &name).ok_or_else(|| SspError::Invalid {
-                    file: self.source.display().to_string(),
-                    what: format!(
-                        "system parameter {:?} does not start with a component name and '.'",
-                        p.name
+                let var = split_system_name(&system, &name).ok_or_else(|| SspError::Binding {
+                    file: file.clone(),
+                    element: element.clone(),
+                    parameter: p.name.clone(),
+                    why: format!(
+                        "does not start with a component name and '.' (components: {})",
+                        system.component_names().join(", ")
                     ),
                 })?;
-                apply(&mut system, var, &p.value)?;
+                let fmu = &fmus[system
+                    .component_names()
+                    .iter()
+                    .position(|n| *n == var.component)
+                    .unwrap_or(0)];
+                self.bind(&mut system, fmu, var, p, &element)?;
             }
         }
         Ok(system)
+    }
+
+    /// The unit of one end of a connection, when the FMU declares none and the SSD connector
+    /// does (`None`: the FMU's own unit applies). A connector unit incompatible with the FMU's
+    /// is refused.
+    fn end_unit(&self, fmus: &[Fmu], var: &VarRef) -> Result<Option<DeclaredUnit>, MasterError> {
+        let components = &self.ssd.system.components;
+        let Some(i) = components.iter().position(|c| c.name == var.component) else {
+            return Err(MasterError::UnknownComponent(var.component.clone()));
+        };
+        let md = fmus[i].model_description();
+        let declared = md
+            .variable(&var.variable)
+            .ok_or_else(|| MasterError::UnknownVariable {
+                component: var.component.clone(),
+                variable: var.variable.clone(),
+            })?;
+        let definitions: [&[UnitDefinition]; 2] = [&md.unit_definitions, &self.ssd.units];
+        let connector_unit = components[i]
+            .connectors
+            .iter()
+            .find(|c| c.name == var.variable)
+            .and_then(|c| c.connector_type.as_ref())
+            .and_then(|t| t.unit.as_deref())
+            .map(|u| DeclaredUnit::lookup(u, &definitions));
+        let fmu_unit = declared
+            .unit
+            .as_deref()
+            .map(|u| DeclaredUnit::lookup(u, &definitions));
+        match (fmu_unit, connector_unit) {
+            (Some(fmu_unit), Some(connector)) => {
+                units::conversion(Some(&fmu_unit), Some(&connector)).map_err(|source| {
+                    MasterError::Unit {
+                        from: var.clone(),
+                        to: VarRef::new(
+                            var.component.clone(),
+                            format!("<connector {}>", connector.name),
+                        ),
+                        source,
+                    }
+                })?;
+                Ok(Some(fmu_unit))
+            }
+            (fmu_unit, connector) => Ok(fmu_unit.or(connector)),
+        }
+    }
+
+    /// One parameter of a binding as a start value: the variable must exist, the type fit
+    /// (an SSV Integer is accepted for a Real), and a Real's unit be convertible to the FMU's.
+    fn bind(
+        &self,
+        system: &mut System,
+        fmu: &Fmu,
+        var: VarRef,
+        p: &Parameter,
+        element: &str,
+    ) -> Result<(), SspError> {
+        let binding_err = |why: String| SspError::Binding {
+            file: self.source.display().to_string(),
+            element: element.to_string(),
+            parameter: p.name.clone(),
+            why,
+        };
+        let md = fmu.model_description();
+        let Some(declared) = md.variable(&var.variable) else {
+            return Err(binding_err(format!(
+                "component {:?} has no variable {:?}",
+                var.component, var.variable
+            )));
+        };
+        let mut value = match (&p.value, declared.var_type) {
+            (Value::Integer(i), VarType::Real) => Value::Real(f64::from(*i)),
+            _ => p.value.clone(),
+        };
+        if let (Value::Real(x), Some(unit), Some(target)) =
+            (&value, &p.unit, declared.unit.as_deref())
+        {
+            let definitions: [&[UnitDefinition]; 2] = [&md.unit_definitions, &self.ssd.units];
+            let from = DeclaredUnit::lookup(unit, &definitions);
+            let to = DeclaredUnit::lookup(target, &definitions);
+            match units::conversion(Some(&from), Some(&to)) {
+                Ok(None) => {}
+                Ok(Some(c)) => value = Value::Real(c.apply(*x)),
+                Err(e) => return Err(binding_err(e.to_string())),
+            }
+        }
+        system
+            .set_start(var, value)
+            .map_err(|e| binding_err(e.to_string()))
     }
 }
 
@@ -840,17 +1050,6 @@ fn split_system_name(system: &System, name: &str) -> Option<VarRef> {
             .and_then(|rest| rest.strip_prefix('.'))
             .map(|variable| VarRef::new(component, variable))
     })
-}
-
-/// Set a start value, converting an SSP Integer to a Real variable where needed (the SSV type
-/// need not equal the FMU's, e.g. `1` for a Real).
-fn apply(system: &mut System, var: VarRef, value: &Value) -> Result<(), SspError> {
-    let value = match (value, system.start_type(&var)) {
-        (Value::Integer(i), Some(VarType::Real)) => Value::Real(f64::from(*i)),
-        _ => value.clone(),
-    };
-    system.set_start(var, value)?;
-    Ok(())
 }
 
 #[cfg(test)]

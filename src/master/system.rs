@@ -8,10 +8,16 @@
 //!
 //! - **Jacobi**: at each communication point every input is set from the outputs at that point,
 //!   then all components step (they could run in parallel).
-//! - **Gauss–Seidel**: components step one after another *in the order they were added*
-//!   ([`System::add_component`]); each sets its inputs just before its step, so it already sees
-//!   the new outputs of the components listed before it. List the component whose outputs the
-//!   others need most first (for locogear: LocomotiveTrack, then drive1..drive4).
+//! - **Gauss–Seidel**: components step one after another, each setting its inputs just before
+//!   its step, so it already sees the new outputs of the components stepped before it. The order
+//!   is the one given with [`System::set_gauss_seidel_order`], else the one derived from the
+//!   connections and the declared output dependencies (`super::order`: data-flow order, loops
+//!   opened at a component without direct feedthrough; for locogear LocomotiveTrack, then
+//!   drive1..drive4).
+//!
+//! A connection between Real variables of different units is converted linearly
+//! (`super::units`: km/h to m/s, degC to K) and refused between incompatible units; Jacobi and
+//! Gauss–Seidel convert, the interpolated algorithm refuses a converted connection.
 //!
 //! - **Interpolated** (the default): the components that report output derivatives
 //!   (`maxOutputDerivativeOrder` >= 1, the *leaders*: for locogear the four GearTransmission
@@ -43,6 +49,8 @@ use crate::InputError;
 
 use super::fmu::{Fmu, FmuError, FmuInstance, InstanceOptions};
 use super::model_description::Causality;
+use super::order;
+use super::units::{self, Conversion, DeclaredUnit, UnitError};
 use crate::fmi2_schema::{Value, VarType};
 
 /// A variable of a component: `component.variable`.
@@ -267,6 +275,24 @@ pub enum MasterError {
     /// A String variable was asked to be recorded.
     #[error("{0} is a String; only numeric variables can be recorded")]
     NotRecordable(VarRef),
+    /// The two ends of a connection have incompatible (or uncheckable) units.
+    #[error("cannot connect {from} to {to}: {source}")]
+    Unit {
+        /// Output.
+        from: VarRef,
+        /// Input.
+        to: VarRef,
+        /// Why.
+        source: UnitError,
+    },
+    /// A Gauss–Seidel order that does not list every component exactly once.
+    #[error("Gauss-Seidel order {given:?}: {why}")]
+    Order {
+        /// The order given.
+        given: Vec<String>,
+        /// What is wrong with it.
+        why: String,
+    },
 }
 
 impl From<FmuError> for MasterError {
@@ -280,8 +306,12 @@ impl From<FmuError> for MasterError {
 pub struct System {
     components: Vec<(String, Fmu)>,
     connections: Vec<Connection>,
+    /// Unit conversions of connected inputs (the input, the conversion from its source's unit).
+    conversions: Vec<(VarRef, Conversion)>,
     start_values: Vec<(VarRef, Value)>,
     recorded: Option<Vec<VarRef>>,
+    /// Gauss–Seidel order given explicitly (component indices), else derived.
+    order: Option<Vec<usize>>,
 }
 
 /// One recorded variable over the communication points.
@@ -383,6 +413,14 @@ impl System {
         self.components.iter().map(|(n, _)| n.as_str()).collect()
     }
 
+    /// The FMU of component `name`.
+    pub fn fmu(&self, name: &str) -> Option<&Fmu> {
+        self.components
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, fmu)| fmu)
+    }
+
     /// The connections.
     pub fn connections(&self) -> &[Connection] {
         &self.connections
@@ -402,8 +440,29 @@ impl System {
             })
     }
 
-    /// Connect output `from` to input `to` (types must match; an input takes one connection).
+    /// Connect output `from` to input `to` (types must match; an input takes one connection;
+    /// the units declared by the two FMUs must be compatible and are converted if they differ).
     pub fn connect(&mut self, from: VarRef, to: VarRef) -> Result<(), MasterError> {
+        self.connect_in_units(from, to, None, None)
+    }
+
+    /// The unit `var` declares in its FMU, with that FMU's definition of it, if any.
+    pub fn unit_of(&self, var: &VarRef) -> Option<DeclaredUnit> {
+        let (_, fmu) = self.components.iter().find(|(n, _)| *n == var.component)?;
+        let md = fmu.model_description();
+        let unit = md.variable(&var.variable)?.unit.as_deref()?;
+        Some(DeclaredUnit::lookup(unit, &[&md.unit_definitions]))
+    }
+
+    /// As [`System::connect`], with the units of the two ends given (an SSD connector's unit
+    /// where the FMU declares none); `None` takes the unit the FMU declares.
+    pub fn connect_in_units(
+        &mut self,
+        from: VarRef,
+        to: VarRef,
+        from_unit: Option<DeclaredUnit>,
+        to_unit: Option<DeclaredUnit>,
+    ) -> Result<(), MasterError> {
         let out = self.lookup(&from)?;
         if out.causality != Causality::Output {
             return Err(MasterError::Causality {
@@ -436,8 +495,93 @@ impl System {
         if self.connections.iter().any(|c| c.to == to) {
             return Err(MasterError::InputConnectedTwice(to));
         }
+        if out.var_type == VarType::Real {
+            let from_unit = from_unit.or_else(|| self.unit_of(&from));
+            let to_unit = to_unit.or_else(|| self.unit_of(&to));
+            match units::conversion(from_unit.as_ref(), to_unit.as_ref()) {
+                Ok(None) => {}
+                Ok(Some(conversion)) => self.conversions.push((to.clone(), conversion)),
+                Err(source) => return Err(MasterError::Unit { from, to, source }),
+            }
+        }
         self.connections.push(Connection { from, to });
         Ok(())
+    }
+
+    /// The conversion applied to the value an input receives through its connection, if the
+    /// two ends have different units.
+    pub fn conversion(&self, input: &VarRef) -> Option<Conversion> {
+        self.conversions
+            .iter()
+            .find(|(v, _)| v == input)
+            .map(|(_, c)| *c)
+    }
+
+    /// Step the components in this order under Gauss–Seidel (every component exactly once),
+    /// instead of the one derived from the connections and output dependencies.
+    pub fn set_gauss_seidel_order(&mut self, names: &[String]) -> Result<(), MasterError> {
+        let bad = |why: String| MasterError::Order {
+            given: names.to_vec(),
+            why,
+        };
+        let mut order = Vec::with_capacity(names.len());
+        for name in names {
+            let index = self
+                .components
+                .iter()
+                .position(|(n, _)| n == name)
+                .ok_or_else(|| bad(format!("no component named {name:?}")))?;
+            if order.contains(&index) {
+                return Err(bad(format!("{name:?} is listed twice")));
+            }
+            order.push(index);
+        }
+        if order.len() != self.components.len() {
+            return Err(bad(format!(
+                "lists {} of the {} components",
+                order.len(),
+                self.components.len()
+            )));
+        }
+        self.order = Some(order);
+        Ok(())
+    }
+
+    /// The Gauss–Seidel order (component names): the one given, else derived from the
+    /// connections and the declared output dependencies (module documentation).
+    pub fn gauss_seidel_order(&self) -> Vec<&str> {
+        self.order_indices()
+            .into_iter()
+            .map(|i| self.components[i].0.as_str())
+            .collect()
+    }
+
+    fn order_indices(&self) -> Vec<usize> {
+        if let Some(order) = &self.order {
+            return order.clone();
+        }
+        let index = |name: &str| {
+            self.components
+                .iter()
+                .position(|(n, _)| n == name)
+                .unwrap_or(0)
+        };
+        let edges: Vec<(usize, usize)> = self
+            .connections
+            .iter()
+            .map(|c| (index(&c.from.component), index(&c.to.component)))
+            .collect();
+        let feedthrough: Vec<bool> = self
+            .components
+            .iter()
+            .map(|(name, fmu)| {
+                self.connections.iter().any(|c| {
+                    c.from.component == *name
+                        && order::output_has_feedthrough(fmu.model_description(), &c.from.variable)
+                })
+            })
+            .collect();
+        order::gauss_seidel_order(self.components.len(), &edges, &feedthrough)
     }
 
     /// Give `var` a value before initialisation (parameters, inputs without a connection, start
@@ -502,6 +646,19 @@ impl System {
     /// Instantiate and initialise every component for `config`.
     pub fn start(&self, config: &RunConfig) -> Result<Simulation, MasterError> {
         let points = config.communication_points()?;
+        if config.algorithm == Algorithm::Interpolated
+            && let Some((input, _)) = self.conversions.first()
+        {
+            return Err(InputError::new(
+                "algorithm",
+                config.algorithm,
+                format!(
+                    "cannot convert the units of a connection (into {input}) in the interpolated \
+                     algorithm's polynomials: use jacobi or gauss-seidel"
+                ),
+            )
+            .into());
+        }
         let started = Instant::now();
         let plan = Plan::new(self)?;
         let mut instances = Vec::with_capacity(self.components.len());
@@ -670,6 +827,8 @@ struct Writes {
     booleans: Vec<bool>,
     string_vrs: Vec<u32>,
     string_sources: Vec<Slot>,
+    /// Unit conversions: (index into `reals`, conversion), applied after the copy.
+    converted: Vec<(usize, Conversion)>,
 }
 
 #[derive(Debug)]
@@ -686,6 +845,8 @@ struct Plan {
     reads: Vec<Reads>,
     writes: Vec<Writes>,
     recorded: Vec<RecordedVar>,
+    /// Gauss–Seidel order (component indices).
+    order: Vec<usize>,
 }
 
 impl Plan {
@@ -697,6 +858,7 @@ impl Plan {
             reads: (0..count).map(|_| Reads::default()).collect(),
             writes: (0..count).map(|_| Writes::default()).collect(),
             recorded: Vec::new(),
+            order: system.order_indices(),
         };
         for connection in &system.connections {
             let out = system.lookup(&connection.from)?;
@@ -708,6 +870,9 @@ impl Plan {
             let vr = input.value_reference;
             match slot.var_type {
                 VarType::Real => {
+                    if let Some(conversion) = system.conversion(&connection.to) {
+                        writes.converted.push((writes.real_vrs.len(), conversion));
+                    }
                     writes.real_vrs.push(vr);
                     writes.real_sources.push(slot);
                 }
@@ -827,6 +992,9 @@ impl Simulation {
         for (value, slot) in writes.reals.iter_mut().zip(&writes.real_sources) {
             *value = reads[slot.component].reals[slot.index];
         }
+        for (i, conversion) in &writes.converted {
+            writes.reals[*i] = conversion.apply(writes.reals[*i]);
+        }
         for (value, slot) in writes.integers.iter_mut().zip(&writes.integer_sources) {
             *value = reads[slot.component].integers[slot.index];
         }
@@ -906,7 +1074,8 @@ impl Simulation {
                 }
             }
             Algorithm::GaussSeidel => {
-                for i in 0..count {
+                for k in 0..count {
+                    let i = self.plan.order[k];
                     self.write_inputs(i).map_err(at)?;
                     self.do_step(i, t, h).map_err(at)?;
                     self.read_outputs(i, recorded).map_err(at)?;

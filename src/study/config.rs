@@ -106,6 +106,11 @@ pub struct StudyConfig {
     pub jobs: usize,
     /// Which model runs the cases. Default standalone.
     pub solver: Solver,
+    /// The system package the `cosim` solver runs (any `.ssp` that contains the locomotive:
+    /// LocomotiveTrack and drive1..drive4, e.g. `systems/locomotive-motors.ssp`). Default: none,
+    /// `systems/locomotive.ssp`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub system: Option<std::path::PathBuf>,
     /// Channels analysed (each needs at least two pinion revolutions after the transient).
     pub channels: Vec<String>,
     /// Synchronous averaging and indicator settings; `derived.teeth` is set to the pinion's teeth.
@@ -136,6 +141,7 @@ impl Default for StudyConfig {
             transient_s: DEFAULT_TRANSIENT_S,
             jobs: 2,
             solver: Solver::Standalone,
+            system: None,
             channels: DEFAULT_CHANNELS.iter().map(|s| s.to_string()).collect(),
             analysis: AnalysisConfig::default(),
             measurement: MeasurementChain::default(),

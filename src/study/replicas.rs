@@ -88,7 +88,7 @@ pub fn run_replicated(
     progress: &(dyn Fn(&StudyProgress) + Sync),
 ) -> Result<ReplicatedStudy, StudyError> {
     let cases = build_cases(cfg)?;
-    let solver = cfg.solver.runner()?;
+    let solver = cfg.runner()?;
     let replicas = cfg.detection.replicas;
     let configs: Vec<StudyConfig> = (0..replicas).map(|r| replica_config(cfg, r)).collect();
     let runs: Vec<(usize, usize)> = (0..replicas)

@@ -47,7 +47,7 @@ pub fn run_study(
     progress: &(dyn Fn(f64) + Sync),
 ) -> Result<StudyResult, StudyError> {
     let cases = build_cases(cfg)?;
-    let solver = cfg.solver.runner()?;
+    let solver = cfg.runner()?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(cfg.jobs)
         .thread_name(|i| format!("study-{i}"))

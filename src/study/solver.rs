@@ -112,6 +112,16 @@ impl CaseSolver for CosimSolver {
     }
 }
 
+impl super::StudyConfig {
+    /// The runner of the configured solver; the co-simulation runs `system`, else [`COSIM_SSP`].
+    pub fn runner(&self) -> Result<Box<dyn CaseSolver>, StudyError> {
+        match &self.system {
+            Some(ssp) => self.solver.runner_at(ssp),
+            None => self.solver.runner(),
+        }
+    }
+}
+
 impl Solver {
     /// The runner of this solver; the co-simulation runs [`COSIM_SSP`].
     pub fn runner(self) -> Result<Box<dyn CaseSolver>, StudyError> {
