@@ -322,12 +322,26 @@ fn a_km_per_h_connection_is_converted_and_a_newton_one_refused() {
     for (x, y) in a.iter().zip(b) {
         assert!((x - y).abs() <= 1e-12 * scale, "{x} vs {y}");
     }
-    // The interpolated algorithm passes polynomials, not values: it refuses the conversion.
-    let err = system
-        .run(&RunConfig::new(1.0, 0.01, Algorithm::Interpolated))
-        .unwrap_err()
-        .to_string();
-    assert!(err.contains("lag.u") && err.contains("jacobi"), "{err}");
+    // The interpolated algorithm converts the exchanged values too.
+    let interpolated = RunConfig::new(1.0, 0.01, Algorithm::Interpolated);
+    let (a, b) = (
+        system.run(&interpolated).unwrap().recording,
+        SspPackage::open(&plain_path)
+            .unwrap()
+            .load_system()
+            .unwrap()
+            .run(&interpolated)
+            .unwrap()
+            .recording,
+    );
+    for (x, y) in a
+        .get("lag", "y")
+        .unwrap()
+        .iter()
+        .zip(b.get("lag", "y").unwrap())
+    {
+        assert!((x - y).abs() <= 1e-12 * scale, "interpolated: {x} vs {y}");
+    }
     // m/s into the force input of a second oscillator (N, both declared by the FMU): refused,
     // naming the connection and both units.
     let bad = structure(
@@ -492,4 +506,34 @@ fn fmu_info_lists_components_connections_and_unconnected_inputs() {
         assert!(text.contains(needed), "{needed:?} missing from:\n{text}");
     }
     assert!(!text.contains("lag.u = "), "lag.u is connected:\n{text}");
+}
+
+#[test]
+fn study_system_refuses_a_system_without_the_locomotive() {
+    // (A crack study on systems/locomotive.ssp through --system takes minutes on a loaded machine:
+    // it is run by hand, see the report; here the refusal, which names what is missing.)
+    let dir = tempfile::tempdir().unwrap();
+    let ssd = structure(vec![oscillator("osc", 0.1)], vec![]);
+    let path = write(dir.path(), "no-loco.ssp", &ssd, &[]);
+    let out = locogear()
+        .args(["study", "--system"])
+        .arg(&path)
+        .args([
+            "--cases",
+            "2",
+            "--duration",
+            "0.4",
+            "--transient",
+            "0.1",
+            "--out",
+        ])
+        .arg(dir.path().join("study"))
+        .output()
+        .unwrap();
+    assert!(!out.status.success(), "{out:?}");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("LocomotiveTrack") && err.contains("cosim"),
+        "{err}"
+    );
 }

@@ -28,6 +28,8 @@ const FMU_DIR_VAR: &str = "LOCOGEAR_FMU_DIR";
 const LOCOMOTIVE_FILE: &str = "LocomotiveTrack.fmu";
 /// See [`LOCOMOTIVE_FILE`].
 const GEAR_FILE: &str = "GearTransmission.fmu";
+/// Default communication step of a system with the locomotive (s): its internal step.
+const LOCOMOTIVE_STEP_S: f64 = 2e-5;
 
 /// Arguments of `locogear cosim`.
 #[derive(Debug, clap::Args)]
@@ -330,6 +332,7 @@ fn run_general(
     args: &Args,
     algorithm: Algorithm,
     ssp: &Path,
+    with_locomotive: bool,
     interrupt: &Interrupt,
 ) -> anyhow::Result<()> {
     for (given, flag) in [
@@ -349,7 +352,8 @@ fn run_general(
     }
     let options = SystemRunOptions {
         ssp: ssp.to_path_buf(),
-        step_s: args.step,
+        // A system with the locomotive steps at the locomotive's default step either way.
+        step_s: args.step.or(with_locomotive.then_some(LOCOMOTIVE_STEP_S)),
         stop_s: args.stop,
         algorithm,
         sample_rate_hz: args.sample_rate,
@@ -424,15 +428,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     // Installed before anything is unpacked, so that no folder can outlive a signal.
     let interrupt = Interrupt::install()?;
     let system = system_package(args.ssp.as_deref())?;
-    let locomotive = args.record.is_empty() && args.set.is_empty() && has_locomotive(&system.path)?;
-    if !locomotive {
-        return run_general(&args, algorithm, &system.path, &interrupt);
+    let with_locomotive = has_locomotive(&system.path)?;
+    if !(with_locomotive && args.record.is_empty() && args.set.is_empty()) {
+        return run_general(&args, algorithm, &system.path, with_locomotive, &interrupt);
     }
     let stop_s = args.stop.unwrap_or(1.0);
     let sample_rate = args.sample_rate.unwrap_or(5000.0);
     let options = CosimOptions {
         ssp: system.path.clone(),
-        step_s: args.step.unwrap_or(2e-5),
+        step_s: args.step.unwrap_or(LOCOMOTIVE_STEP_S),
         algorithm,
         stop_s,
         crack_depth_mm: args.crack_depth,

@@ -16,8 +16,8 @@
 //!   drive1..drive4).
 //!
 //! A connection between Real variables of different units is converted linearly
-//! (`super::units`: km/h to m/s, degC to K) and refused between incompatible units; Jacobi and
-//! Gauss–Seidel convert, the interpolated algorithm refuses a converted connection.
+//! (`super::units`: km/h to m/s, degC to K) and refused between incompatible units; every
+//! algorithm converts (the interpolated one scales the exchanged derivatives too).
 //!
 //! - **Interpolated** (the default): the components that report output derivatives
 //!   (`maxOutputDerivativeOrder` >= 1, the *leaders*: for locogear the four GearTransmission
@@ -646,19 +646,6 @@ impl System {
     /// Instantiate and initialise every component for `config`.
     pub fn start(&self, config: &RunConfig) -> Result<Simulation, MasterError> {
         let points = config.communication_points()?;
-        if config.algorithm == Algorithm::Interpolated
-            && let Some((input, _)) = self.conversions.first()
-        {
-            return Err(InputError::new(
-                "algorithm",
-                config.algorithm,
-                format!(
-                    "cannot convert the units of a connection (into {input}) in the interpolated \
-                     algorithm's polynomials: use jacobi or gauss-seidel"
-                ),
-            )
-            .into());
-        }
         let started = Instant::now();
         let plan = Plan::new(self)?;
         let mut instances = Vec::with_capacity(self.components.len());
@@ -1119,6 +1106,8 @@ struct InterpolatedInput {
     leader: usize,
     /// Index of the output in the leader's `output_vrs`.
     output: usize,
+    /// Unit conversion of the connection (value: scale and offset; derivatives: scale).
+    conversion: Option<Conversion>,
 }
 
 /// One leader's outputs whose derivatives the followers need.
@@ -1137,8 +1126,8 @@ struct LeaderOutputs {
     /// The outputs at t_{n+1}.
     values: Vec<f64>,
     /// Inputs fed by followers with derivatives: (input vr, index into `feeds`, index into that
-    /// feed's `output_vrs`).
-    fed: Vec<(u32, usize, usize)>,
+    /// feed's `output_vrs`, the scale of the connection's unit conversion if any).
+    fed: Vec<(u32, usize, usize, Option<f64>)>,
     /// fmi2SetRealInputDerivatives arguments for `fed` (orders 1..=the feed's order each).
     fed_vrs: Vec<u32>,
     fed_orders: Vec<i32>,
@@ -1270,6 +1259,7 @@ impl Interpolation {
                     input_vr: system.lookup(&c.to)?.value_reference,
                     leader,
                     output,
+                    conversion: system.conversion(&c.to),
                 });
             }
             if follower.inputs.is_empty() {
@@ -1320,7 +1310,10 @@ impl Interpolation {
             };
             let input_vr = system.lookup(&connection.to)?.value_reference;
             let leader = this.leaders.iter().position(|l| l.index == to).unwrap_or(0);
-            this.leaders[leader].fed.push((input_vr, feed, output));
+            let scale = system.conversion(&connection.to).map(|c| c.scale);
+            this.leaders[leader]
+                .fed
+                .push((input_vr, feed, output, scale));
         }
         for feed in &mut this.feeds {
             for k in 1..=feed.order {
@@ -1332,7 +1325,7 @@ impl Interpolation {
             feed.derivatives = vec![0.0; feed.request_vrs.len()];
         }
         for leader in &mut this.leaders {
-            for &(vr, feed, _) in &leader.fed {
+            for &(vr, feed, _, _) in &leader.fed {
                 for k in 1..=this.feeds[feed].order {
                     leader.fed_vrs.push(vr);
                     leader.fed_orders.push(k as i32);
@@ -1433,13 +1426,14 @@ impl Simulation {
                     *ck = leader.derivatives[(k - 1) * width + x.output];
                 }
                 if follower.order == 0 {
-                    follower.values[x_index] = c[0];
+                    follower.values[x_index] = x.conversion.map_or(c[0], |k| k.apply(c[0]));
                     continue;
                 }
                 let shifted = &mut shifted[..=follower.order];
                 shift_taylor(c, h, shifted);
                 for (k, value) in shifted.iter().enumerate().skip(1) {
-                    follower.derivatives[(k - 1) * n + x_index] = *value;
+                    follower.derivatives[(k - 1) * n + x_index] =
+                        x.conversion.map_or(*value, |c| c.scale * value);
                 }
             }
             let instance = &mut self.instances[index];
@@ -1499,11 +1493,13 @@ impl Simulation {
             }
             let started = Instant::now();
             let mut j = 0;
-            for &(_, f, output) in &leader.fed {
+            for &(_, f, output, scale) in &leader.fed {
                 let feed = &ip.feeds[f];
                 let width = feed.output_vrs.len();
                 for k in 0..feed.order {
-                    leader.fed_values[j] = feed.derivatives[k * width + output];
+                    let derivative = feed.derivatives[k * width + output];
+                    // A unit conversion scales the derivatives (its offset drops out).
+                    leader.fed_values[j] = scale.map_or(derivative, |s| s * derivative);
                     j += 1;
                 }
             }

@@ -79,7 +79,13 @@ fn header(s: &mut String, r: &StudyResult) {
     );
     let _ = writeln!(s, "| setting | value |\n|---|---|");
     let rows = [
-        ("solver", c.solver.to_string()),
+        (
+            "solver",
+            match &c.system {
+                Some(system) => format!("{} on {}", c.solver, system.display()),
+                None => c.solver.to_string(),
+            },
+        ),
         ("speed", format!("{} km/h (constant)", c.speed_kmh)),
         ("simulated time per case", format!("{} s", c.duration_s)),
         ("transient skipped", format!("{} s", c.transient_s)),
