@@ -107,6 +107,7 @@ fn km_per_h() -> UnitDefinition {
             factor: 1000.0 / 3600.0,
             offset: 0.0,
         }),
+        display_units: Vec::new(),
     }
 }
 

@@ -13,15 +13,15 @@
 
 pub mod compare;
 pub mod general;
-pub mod run;
 pub mod locomotive_ssp;
+pub mod run;
 
 pub use compare::{
     COMPARED_CHANNELS, CompareError, PointComparison, compare_channel, compare_channels,
 };
 pub use general::{Column, SystemRunOptions, SystemRunSummary, run_system};
+pub use locomotive_ssp::locomotive_system;
 pub use run::{
     ComponentIo, CosimControl, CosimError, CosimOptions, CosimResult, CosimSummary,
     locomotive_view, run_cosim, run_cosim_recording_io, run_cosim_with,
 };
-pub use locomotive_ssp::locomotive_system;

@@ -373,6 +373,7 @@ impl SsdReader<'_> {
                 let unit = UnitDefinition {
                     name: self.required(&attrs, "ssc:Unit", "name")?,
                     base_unit: None,
+                    display_units: Vec::new(),
                 };
                 self.ssd.units.push(unit);
             }
@@ -983,7 +984,7 @@ impl SspPackage {
                             var.component.clone(),
                             format!("<connector {}>", connector.name),
                         ),
-                        source,
+                        source: Box::new(source),
                     }
                 })?;
                 Ok(Some(fmu_unit))

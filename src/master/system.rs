@@ -282,8 +282,8 @@ pub enum MasterError {
         from: VarRef,
         /// Input.
         to: VarRef,
-        /// Why.
-        source: UnitError,
+        /// Why (boxed: the unit descriptions are large and this error is rare).
+        source: Box<UnitError>,
     },
     /// A Gauss–Seidel order that does not list every component exactly once.
     #[error("Gauss-Seidel order {given:?}: {why}")]
@@ -501,7 +501,13 @@ impl System {
             match units::conversion(from_unit.as_ref(), to_unit.as_ref()) {
                 Ok(None) => {}
                 Ok(Some(conversion)) => self.conversions.push((to.clone(), conversion)),
-                Err(source) => return Err(MasterError::Unit { from, to, source }),
+                Err(source) => {
+                    return Err(MasterError::Unit {
+                        from,
+                        to,
+                        source: Box::new(source),
+                    });
+                }
             }
         }
         self.connections.push(Connection { from, to });

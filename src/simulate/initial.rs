@@ -11,7 +11,7 @@
 //! makes the creep force balance the gear torque, the pinions sit at the angle where the mesh
 //! carries the motor torque ([`DriveUnit::static_pinion_angle`]) and turn at the kinematic ratio.
 
-use super::assembly::{LOCOMOTIVE_TRACK_START, VehicleTrackCore, MonolithicLocomotive, SimError};
+use super::assembly::{LOCOMOTIVE_TRACK_START, MonolithicLocomotive, SimError, VehicleTrackCore};
 use super::track_model::TrackModel;
 use crate::InputError;
 use crate::drive::{LineOfAction, MeshStiffness};

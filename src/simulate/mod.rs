@@ -12,26 +12,29 @@
 //! - [`scenario`]: the scenario file, validated once into model parameters and run settings;
 //! - [`channels`]: the output channels and where they are streamed to.
 
-pub mod initial;
 pub mod assembly;
+pub mod initial;
 pub mod track_model;
 pub mod zhai_track;
 
+pub use assembly::{
+    ContactSnapshot, ExternalDriveLocomotive, MonolithicLocomotive, PartTimes, SimError,
+    VehicleTrackCore,
+};
 pub use initial::{LocomotiveInitial, SteadyState};
-pub use assembly::{ContactSnapshot, ExternalDriveLocomotive, VehicleTrackCore, MonolithicLocomotive, PartTimes, SimError};
 pub use track_model::{RigidTrack, TrackModel};
 pub use zhai_track::ZhaiTrack;
 
 pub mod channels;
-pub mod standalone;
 pub mod scenario;
+pub mod standalone;
 
 pub use channels::{ChannelSink, Channels, CsvChannelWriter, DiscardChannels};
+pub use scenario::Scenario;
 pub use standalone::{
     ChannelStats, RunResult, RunSummary, build_locomotive, main_channel_stats, run_scenario,
     run_scenario_into, run_track_length_m,
 };
-pub use scenario::Scenario;
 
 #[cfg(test)]
 mod tests;

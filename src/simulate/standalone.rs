@@ -5,9 +5,9 @@ use std::time::Instant;
 
 use serde::Serialize;
 
+use super::assembly::{MonolithicLocomotive, SimError, VehicleTrackCore};
 use super::channels::{ChannelSink, Channels, sample_row};
 use super::scenario::{Model, Scenario, ValidatedScenario};
-use super::assembly::{VehicleTrackCore, MonolithicLocomotive, SimError};
 use super::track_model::TrackModel;
 use super::zhai_track::ZhaiTrack;
 use crate::InputError;
@@ -181,12 +181,16 @@ pub fn build_core<T: TrackModel>(
 /// Builds the monolithic locomotive of a scenario (validated here, once) on its Zhai track, the
 /// rearmost wheelset at the track's start position. Returns the model and the track position of
 /// the car body at zero displacement.
-pub fn build_locomotive(s: &Scenario) -> Result<(MonolithicLocomotive<ZhaiTrack, TvmsTable>, f64), SimError> {
+pub fn build_locomotive(
+    s: &Scenario,
+) -> Result<(MonolithicLocomotive<ZhaiTrack, TvmsTable>, f64), SimError> {
     build_validated(&s.validate()?)
 }
 
 /// [`build_locomotive`] of a validated scenario.
-pub fn build_validated(s: &ValidatedScenario) -> Result<(MonolithicLocomotive<ZhaiTrack, TvmsTable>, f64), SimError> {
+pub fn build_validated(
+    s: &ValidatedScenario,
+) -> Result<(MonolithicLocomotive<ZhaiTrack, TvmsTable>, f64), SimError> {
     let track = scenario_track(s)?;
     let start = track.start_position_m();
     assemble(s, track, start)
@@ -489,12 +493,13 @@ pub fn run_locomotive_into<T: TrackModel, K: MeshStiffness>(
     let mut z = Zhai::new(loco, s.step_s, 0.0, &init.u, &init.v).map_err(step_error)?;
     let mut stats = RunningStats::new();
     let mut row = Vec::with_capacity(stats.main.len());
-    let mut record = |t: f64, loco: &MonolithicLocomotive<T, K>, z: &Zhai| -> Result<(), SimError> {
-        sample_row(loco, z.u(), z.v(), z.a(), start_position_m, &mut row);
-        stats.add(&row);
-        sink.push(t, &row)?;
-        Ok(())
-    };
+    let mut record =
+        |t: f64, loco: &MonolithicLocomotive<T, K>, z: &Zhai| -> Result<(), SimError> {
+            sample_row(loco, z.u(), z.v(), z.a(), start_position_m, &mut row);
+            stats.add(&row);
+            sink.push(t, &row)?;
+            Ok(())
+        };
     record(0.0, loco, &z)?;
     let report_every = (steps / 200).max(1);
     let wall = Instant::now();

@@ -3,9 +3,11 @@
 use rustfft::FftPlanner;
 use rustfft::num_complex::Complex64;
 
-use super::standalone::{build_locomotive, build_locomotive_on, run_locomotive};
+use super::assembly::{
+    ExternalDriveLocomotive, LOCOMOTIVE_TRACK_START, MonolithicLocomotive, SimError,
+};
 use super::scenario::Scenario;
-use super::assembly::{ExternalDriveLocomotive, LOCOMOTIVE_TRACK_START, MonolithicLocomotive, SimError};
+use super::standalone::{build_locomotive, build_locomotive_on, run_locomotive};
 use super::track_model::{RigidTrack, TrackModel};
 use crate::drive::{DriveInputs, DriveUnit, MeshState, MeshStiffness};
 use crate::gear::TvmsTable;

@@ -1,7 +1,7 @@
 //! The moving track window against the full track it replaces (docs/model.md section 6).
 
-use super::standalone::{build_locomotive, run_locomotive};
 use super::scenario::Scenario;
+use super::standalone::{build_locomotive, run_locomotive};
 use crate::track::TrackModelKind;
 
 /// The 3 s scenario of the comparison: 100 km/h, class 6 irregularity (the default), 5 mm crack

@@ -34,8 +34,8 @@ pub mod measured;
 pub mod output;
 pub mod ranking;
 pub mod replicas;
-pub mod sweep;
 pub mod solver;
+pub mod sweep;
 
 pub use case::{CaseResult, ChannelResult, TvmsCurve};
 pub use cases::{StudyCase, build_cases};
@@ -43,8 +43,8 @@ pub use config::{CrackGrowth, StudyConfig};
 pub use flags::{FlagError, StudyFlags};
 pub use ranking::IndicatorTrend;
 pub use replicas::{ReplicatedStudy, StudyProgress, collect_replicated, run_replicated};
-pub use sweep::{StudyResult, collect, run_study};
 pub use solver::{CaseSolver, Solver};
+pub use sweep::{StudyResult, collect, run_study};
 
 use crate::InputError;
 use crate::simulate::SimError;
