@@ -42,7 +42,7 @@
     <Category name="logCalls" description="Every fmi2 function call with its arguments"/>
     <Category name="logModel" description="Information messages of the model"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
+  <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.0001"/>
   <ModelVariables>
     <ScalarVariable name="motor_torque" valueReference="0" description="Motor air-gap torque on the rotor, positive driving forward" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>

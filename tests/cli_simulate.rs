@@ -128,3 +128,259 @@ fn bad_scenarios_exit_2_and_name_the_field() {
     assert_eq!(r.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&r.stderr).contains("rail_colour"));
 }
+
+/// Reads the `time [s]` column and the column whose header starts with `name` of a responses.csv.
+fn column(path: &std::path::Path, name: &str) -> (Vec<f64>, Vec<f64>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let i = header
+        .iter()
+        .position(|h| h.starts_with(&format!("{name} [")))
+        .unwrap_or_else(|| panic!("{name} not in {header:?}"));
+    let (mut t, mut x) = (Vec::new(), Vec::new());
+    for line in lines {
+        let cells: Vec<&str> = line.split(',').collect();
+        t.push(cells[0].parse().unwrap());
+        x.push(cells[i].parse().unwrap());
+    }
+    (t, x)
+}
+
+/// Largest amplitude of a Hann-windowed single-frequency DFT of `x` (sampled at `fs`) within
+/// `f_hz +- 20 Hz` (1 Hz grid), amplitude-corrected for the window (a sine of amplitude `c`
+/// gives `c`).
+fn peak_amplitude(x: &[f64], fs: f64, f_hz: f64) -> f64 {
+    let n = x.len();
+    let mean = x.iter().sum::<f64>() / n as f64;
+    let w: Vec<f64> = (0..n)
+        .map(|i| 0.5 - 0.5 * (std::f64::consts::TAU * i as f64 / n as f64).cos())
+        .collect();
+    let gain: f64 = w.iter().sum::<f64>() / 2.0;
+    (-20..=20)
+        .map(|df| {
+            let f = f_hz + f64::from(df);
+            let (mut re, mut im) = (0.0, 0.0);
+            for (i, (&v, &wi)) in x.iter().zip(&w).enumerate() {
+                let p = std::f64::consts::TAU * f * i as f64 / fs;
+                re += (v - mean) * wi * p.cos();
+                im -= (v - mean) * wi * p.sin();
+            }
+            re.hypot(im) / gain
+        })
+        .fold(0.0, f64::max)
+}
+
+/// The default output (10 kHz) is the 50 kHz integration output through the anti-alias
+/// decimator, and the mesh stiffness's 7th harmonic (5.94 kHz at 100 km/h, above the 5 kHz
+/// output Nyquist frequency) does not come back as an alias at 10 - 5.94 = 4.06 kHz: kept every
+/// 5th sample it would, at its full amplitude.
+#[test]
+fn the_default_output_rate_is_decimated_without_aliasing() {
+    let dir = tempfile::tempdir().unwrap();
+    let default = dir.path().join("default");
+    let full = dir.path().join("full");
+    for (out, extra) in [(&default, vec![]), (&full, vec!["--sample-rate", "50000"])] {
+        let mut args = vec![
+            "simulate",
+            "--duration",
+            "0.3",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        args.extend(extra);
+        let r = locogear(&args);
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    }
+    let name = "drive[1].mesh_stiffness";
+    let (t10, x10) = column(&default.join("responses.csv"), name);
+    let (t50, x50) = column(&full.join("responses.csv"), name);
+    assert_eq!(x50.len(), 15_001);
+    assert_eq!(x10.len(), 3_001);
+    assert!((t10[1] - 1e-4).abs() < 1e-12, "10 kHz: {}", t10[1]);
+    assert!((t50[1] - 2e-5).abs() < 1e-12);
+    // Point by point: the library's decimator over the 50 kHz rows gives the 10 kHz rows.
+    let mut d = locogear::signal::decimate::Decimator::new(5, 1).unwrap();
+    let mut y = Vec::new();
+    let mut emit = |_t: f64, v: &[f64]| -> Result<(), ()> {
+        y.push(v[0]);
+        Ok(())
+    };
+    for (&t, &v) in t50.iter().zip(&x50) {
+        d.push(t, &[v], &mut emit).unwrap();
+    }
+    d.finish(&mut emit).unwrap();
+    assert_eq!(y.len(), x10.len());
+    let e = (y
+        .iter()
+        .zip(&x10)
+        .map(|(a, b)| (a - b).powi(2))
+        .sum::<f64>()
+        / x10.iter().map(|b| b * b).sum::<f64>())
+    .sqrt();
+    assert!(e < 1e-12, "e = {e}");
+    // Aliasing: the 7th mesh harmonic of the 50 kHz record against what the 10 kHz output
+    // holds at its alias frequency, beyond what the 50 kHz record itself holds there.
+    let mesh_hz = 120.0 * (100.0 / 3.6) / (std::f64::consts::TAU * 0.625);
+    let (f7, alias) = (7.0 * mesh_hz, 10_000.0 - 7.0 * mesh_hz);
+    let a7 = peak_amplitude(&x50[5000..], 50_000.0, f7);
+    let at_alias_50 = peak_amplitude(&x50[5000..], 50_000.0, alias);
+    let at_alias_10 = peak_amplitude(&x10[1000..], 10_000.0, alias);
+    let kept: Vec<f64> = x50.iter().step_by(5).copied().collect();
+    let at_alias_kept = peak_amplitude(&kept[1000..], 10_000.0, alias);
+    assert!(a7 > 1e6, "the TVMS has a 7th mesh harmonic: {a7} N/m");
+    assert!(
+        at_alias_kept > 0.5 * a7,
+        "keeping every 5th sample aliases it: {at_alias_kept} of {a7}"
+    );
+    assert!(
+        at_alias_10 <= at_alias_50 + 1e-3 * a7,
+        "alias at {alias:.0} Hz: {at_alias_10} N/m in the 10 kHz output, {at_alias_50} N/m in \
+         the 50 kHz record, 7th harmonic {a7} N/m"
+    );
+}
+
+/// Runs `analyze` on `motor[1].acc_z` of `csv` and returns (FM4, M8A).
+fn fm4_m8a(csv: &std::path::Path, out: &std::path::Path) -> (f64, f64) {
+    let r = locogear(&[
+        "analyze",
+        "--in",
+        csv.to_str().unwrap(),
+        "--channel",
+        "motor[1].acc_z",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("indicators.json")).unwrap())
+            .unwrap();
+    let ind = &json["indicators"];
+    (ind["fm4"].as_f64().unwrap(), ind["m8a"].as_f64().unwrap())
+}
+
+/// Writes `time`, `motor[1].acc_z` and `drive[1].pinion_angle` as a response CSV.
+fn write_three(path: &std::path::Path, t: &[f64], acc: &[f64], angle: &[f64]) {
+    use std::fmt::Write as _;
+    let mut text = String::from("time [s],motor[1].acc_z [m/s2],drive[1].pinion_angle [rad]\n");
+    for i in 0..t.len() {
+        let _ = writeln!(text, "{},{},{}", t[i], acc[i], angle[i]);
+    }
+    std::fs::write(path, text).unwrap();
+}
+
+/// The README's route (`simulate --duration 1`, then `analyze --channel 'motor[1].acc_z'`, now at
+/// the anti-aliased 10 kHz) against an independent unaliased reference of the same band: the
+/// 50 kHz record (every integration step) with every DFT bin above 4.5 kHz (the middle of the
+/// decimator's 4 to 5 kHz transition band) zeroed, analysed at 50 kHz. The 50 kHz record itself
+/// is no reference of the same band: it keeps the mesh harmonics 6 to 22 (5.1 to 18.7 kHz), which
+/// the difference signal does not remove (FM4 6.2 healthy). The old default (every 10th step,
+/// 5 kHz; issue 14 measured FM4 5.19 and M8A 425 on an earlier model) gives FM4 4.42 and M8A 227
+/// on this run against the reference's 3.67 and 174: the aliased route is checked to fail.
+#[test]
+fn the_readme_route_gives_the_indicators_of_an_unaliased_record_of_the_same_band() {
+    use rustfft::{FftPlanner, num_complex::Complex64};
+    let dir = tempfile::tempdir().unwrap();
+    let default = dir.path().join("default");
+    let full = dir.path().join("full");
+    for (out, extra) in [(&default, vec![]), (&full, vec!["--sample-rate", "50000"])] {
+        let mut args = vec![
+            "simulate",
+            "--duration",
+            "1",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        args.extend(extra);
+        let r = locogear(&args);
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        assert!(
+            !String::from_utf8_lossy(&r.stderr).contains("warning"),
+            "no rate warning at 100 km/h: {}",
+            String::from_utf8_lossy(&r.stderr)
+        );
+    }
+    let (fm4, m8a) = fm4_m8a(&default.join("responses.csv"), &dir.path().join("a10"));
+    let (t, acc) = column(&full.join("responses.csv"), "motor[1].acc_z");
+    let (_, angle) = column(&full.join("responses.csv"), "drive[1].pinion_angle");
+    // Brick-wall low-pass by the DFT (the mean kept; the record is not periodic, but the
+    // discontinuity at its ends is below 4.5 kHz's share of the analysis).
+    let n = acc.len();
+    let mut spectrum: Vec<Complex64> = acc.iter().map(|&v| Complex64::new(v, 0.0)).collect();
+    let mut planner = FftPlanner::new();
+    planner.plan_fft_forward(n).process(&mut spectrum);
+    for (k, c) in spectrum.iter_mut().enumerate() {
+        let f_hz = k.min(n - k) as f64 * 50_000.0 / n as f64;
+        if f_hz > 4500.0 {
+            *c = Complex64::new(0.0, 0.0);
+        }
+    }
+    planner.plan_fft_inverse(n).process(&mut spectrum);
+    let low: Vec<f64> = spectrum.iter().map(|c| c.re / n as f64).collect();
+    let reference = dir.path().join("reference.csv");
+    write_three(&reference, &t, &low, &angle);
+    let (fm4_ref, m8a_ref) = fm4_m8a(&reference, &dir.path().join("aref"));
+    eprintln!("FM4 {fm4} vs {fm4_ref}, M8A {m8a} vs {m8a_ref}");
+    assert!((fm4 / fm4_ref - 1.0).abs() < 0.02, "FM4 {fm4} vs {fm4_ref}");
+    // M8A (the eighth moment) moves with the band edge: the same reference with the edge at 4
+    // or 5 kHz instead of 4.5 kHz gives 137 or 218 for 174 (measured on this run), so the
+    // decimator's gradual transition band alone accounts for a few per cent.
+    assert!((m8a / m8a_ref - 1.0).abs() < 0.05, "M8A {m8a} vs {m8a_ref}");
+    // Kept every 10th step (the old 5 kHz default), the same record aliases and fails both.
+    let every_10th = |x: &[f64]| -> Vec<f64> { x.iter().step_by(10).copied().collect() };
+    let aliased = dir.path().join("aliased.csv");
+    write_three(
+        &aliased,
+        &every_10th(&t),
+        &every_10th(&acc),
+        &every_10th(&angle),
+    );
+    let (fm4_aliased, m8a_aliased) = fm4_m8a(&aliased, &dir.path().join("aalias"));
+    eprintln!("aliased 5 kHz: FM4 {fm4_aliased}, M8A {m8a_aliased}");
+    assert!((fm4_aliased / fm4_ref - 1.0).abs() > 0.1);
+    assert!((m8a_aliased / m8a_ref - 1.0).abs() > 0.1);
+}
+
+/// A rate that is not a whole number of steps per sample is refused with the possible rates
+/// (issue 14 item 7: 3000 Hz used to write 2941 Hz and record 3000), and a rate too low for the
+/// mesh warns.
+#[test]
+fn output_rates_are_honoured_exactly_or_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let r = locogear(&[
+        "simulate",
+        "--duration",
+        "0.01",
+        "--sample-rate",
+        "3000",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("sample_rate_hz")
+            && err.contains("3000")
+            && err.contains("2941.18")
+            && err.contains("3125.00"),
+        "{err}"
+    );
+    assert!(!out.join("responses.csv").exists());
+    // 2500 Hz (20 steps) keeps up to 1 kHz only: the 3rd mesh harmonic is filtered out, said so.
+    let r = locogear(&[
+        "simulate",
+        "--duration",
+        "0.01",
+        "--sample-rate",
+        "2500",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(r.status.success(), "{err}");
+    assert!(err.contains("warning") && err.contains("2583"), "{err}");
+    let (t, _) = column(&out.join("responses.csv"), "vehicle.speed");
+    assert_eq!(t.len(), 26);
+    assert!((t[25] - 0.01).abs() < 1e-12);
+}

@@ -1,13 +1,17 @@
 //! `locogear analyze`: angular synchronous average and condition indicators of one channel of a
-//! response CSV (header cells `name [unit]`, first column `time [s]`), with the drive's simulated
-//! pinion or gear angle as tachometer.
+//! response CSV, simulated (`locogear simulate`/`cosim`: header cells `name [unit]`, first column
+//! `time [s]`, the drive's pinion or gear angle as tachometer) or measured (any time column by
+//! `--time-column`, a once-per-revolution tachometer as pulse times by `--pulses`). The input
+//! format is documented in README section "Analysing a response".
 
 use std::fs;
 use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 use locogear::plot::{Panel, Series, save_png};
-use locogear::signal::{Analysis, AnalysisConfig, AsaConfig, DerivedConfig, analyze_angle};
+use locogear::signal::{
+    Analysis, AnalysisConfig, AsaConfig, DerivedConfig, analyze_angle, analyze_pulses,
+};
 use serde::Serialize;
 
 use super::BadInput;
@@ -19,6 +23,14 @@ const GEAR_TEETH: usize = 120;
 /// Relative deviation of a time step from the mean step that still counts as uniform sampling
 /// (covers time columns printed with a few significant digits).
 const UNIFORM_STEP_TOLERANCE: f64 = 0.05;
+
+/// Fewest revolutions in the average before `analyze` warns: the synchronous average lowers
+/// content that is not synchronous with the shaft (noise, the other shafts' orders) by
+/// `1 / sqrt(N)` in amplitude (McFadden, "A revised model for the extraction of periodic waveforms
+/// by time domain averaging", Mech. Syst. Signal Process. 1 (1987) 83-95), so 20 revolutions give
+/// 13 dB; fewer leave the indicators of the difference signal dominated by what was not averaged
+/// out (1 s on the gear shaft at 100 km/h is 7 revolutions).
+pub const MIN_REVOLUTIONS: usize = 20;
 
 /// The shaft whose angle is the tachometer.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, Serialize)]
@@ -33,7 +45,8 @@ pub enum Shaft {
 /// Arguments of `locogear analyze`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Response CSV written by a simulation (e.g. DIR/responses.csv).
+    /// Response CSV: a header line of `name [unit]` cells (the unit optional), one row per
+    /// sample, uniformly sampled; written by `simulate`/`cosim` or measured.
     #[arg(long = "in", value_name = "CSV")]
     pub input: PathBuf,
     /// Channel to analyse, e.g. `motor[1].acc_z`.
@@ -42,7 +55,8 @@ pub struct Args {
     /// Shaft whose angle is the tachometer and whose teeth set the mesh order.
     #[arg(long, value_enum, default_value = "pinion")]
     pub shaft: Shaft,
-    /// Drive unit K (1..=4) whose angle channel is the tachometer.
+    /// Drive unit K (1..=4) whose angle channel `drive[K].<shaft>_angle` is the tachometer; a
+    /// channel of another drive (`motor[J].acc_z`, J != K) is refused. Not used with --pulses.
     #[arg(long, default_value_t = 1)]
     pub drive: u32,
     /// Teeth on the shaft's gear (default: 23 for the pinion, 120 for the gear; 1 to 1000).
@@ -51,9 +65,52 @@ pub struct Args {
     /// Angle points per revolution (a power of two, 8 to 65536).
     #[arg(long, default_value_t = locogear::signal::asa::DEFAULT_POINTS_PER_REV)]
     pub points_per_rev: usize,
+    /// Time column of the CSV (any position; unit s, ms or us from its header cell, s when
+    /// absent).
+    #[arg(long, value_name = "NAME", default_value = "time")]
+    pub time_column: String,
+    /// Leave out the samples before this time (s, on the time column's clock): the start-up
+    /// transient of a run (about 0.2 s for `simulate`) or of a measurement.
+    #[arg(
+        long,
+        visible_alias = "transient",
+        value_name = "S",
+        allow_hyphen_values = true
+    )]
+    pub start: Option<f64>,
+    /// Tachometer as once-per-revolution pulse times (s, on the time column's clock) of the
+    /// `--shaft`: a file with one time per line, or a CSV (header line allowed) whose column
+    /// `--pulse-column` (default: its first) holds them; empty cells are skipped, so the column
+    /// may be one of the --in CSV itself. Replaces the simulated angle channel.
+    #[arg(long, value_name = "FILE")]
+    pub pulses: Option<PathBuf>,
+    /// Column of the --pulses CSV holding the pulse times (by header name).
+    #[arg(long, value_name = "NAME", requires = "pulses")]
+    pub pulse_column: Option<String>,
     /// Output directory (created if needed).
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
+}
+
+/// The drive a channel of the standalone solver belongs to: `K` of `motor[K].`, `wheelset[K].`,
+/// `wheel_rail[K].` and `drive[K].` (the per-drive channels, docs/model.md section 9).
+fn channel_drive(channel: &str) -> Option<u32> {
+    ["motor[", "wheelset[", "wheel_rail[", "drive["]
+        .iter()
+        .find_map(|prefix| channel.strip_prefix(prefix))
+        .and_then(|rest| rest.split_once("]."))
+        .and_then(|(k, _)| k.parse().ok())
+}
+
+/// The tachometer of a run.
+enum Tacho {
+    /// A simulated angle channel.
+    Angle(String),
+    /// Pulse times from a file (and its column).
+    Pulses {
+        path: PathBuf,
+        column: Option<String>,
+    },
 }
 
 /// Run the command.
@@ -63,14 +120,39 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             locogear::InputError::new("--drive", args.drive, "must be within 1..=4").into(),
         );
     }
-    let tacho = format!(
-        "drive[{}].{}_angle",
-        args.drive,
-        match args.shaft {
-            Shaft::Pinion => "pinion",
-            Shaft::Gear => "gear",
+    if let Some(start) = args.start
+        && !start.is_finite()
+    {
+        return Err(locogear::InputError::new("--start", start, "must be finite").into());
+    }
+    // Checked once the CSV is read, so that a channel it lacks is named first.
+    let mut mismatch = None;
+    let tacho = match &args.pulses {
+        Some(path) => Tacho::Pulses {
+            path: path.clone(),
+            column: args.pulse_column.clone(),
+        },
+        None => {
+            if let Some(k) = channel_drive(&args.channel)
+                && k != args.drive
+            {
+                mismatch = Some(BadInput(format!(
+                    "--channel {} belongs to drive {k} but --drive is {}: the tachometer would be \
+                     drive {}'s {} angle, whose speed differs from drive {k}'s by the creepage and \
+                     the motor's motion; use --drive {k}",
+                    args.channel,
+                    args.drive,
+                    args.drive,
+                    shaft_name(args.shaft)
+                )));
+            }
+            Tacho::Angle(format!(
+                "drive[{}].{}_angle",
+                args.drive,
+                shaft_name(args.shaft)
+            ))
         }
-    );
+    };
     let teeth = args.teeth.unwrap_or(match args.shaft {
         Shaft::Pinion => PINION_TEETH,
         Shaft::Gear => GEAR_TEETH,
@@ -88,22 +170,74 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     // The settings first: a bad --points-per-rev is refused before the CSV is read.
     cfg.asa.validate()?;
-    let data = read_channels(&args.input, &args.channel, &tacho)?;
-    let analysis = analyze_angle(&data.signal, &data.angle, data.sample_interval_s, &cfg)
-        .with_context(|| format!("analysing {} of {}", args.channel, args.input.display()))?;
+    let angle_column = match &tacho {
+        Tacho::Angle(name) => Some(name.as_str()),
+        Tacho::Pulses { .. } => None,
+    };
+    let data = read_channels(
+        &args.input,
+        &args.time_column,
+        &args.channel,
+        angle_column,
+        args.start,
+    )?;
+    if let Some(e) = mismatch {
+        return Err(e.into());
+    }
+    let context = || format!("analysing {} of {}", args.channel, args.input.display());
+    let (analysis, tachometer) = match &tacho {
+        Tacho::Angle(name) => (
+            analyze_angle(&data.signal, &data.angle, data.sample_interval_s, &cfg)
+                .with_context(context)?,
+            name.clone(),
+        ),
+        Tacho::Pulses { path, column } => {
+            let pulses = read_pulses(path, column.as_deref())?;
+            let analysis = analyze_pulses(
+                &data.signal,
+                data.start_time_s,
+                data.sample_interval_s,
+                &pulses,
+                &cfg,
+            )
+            .with_context(context)?;
+            let shown = match column {
+                Some(c) => format!("pulses {} [{c}]", path.display()),
+                None => format!("pulses {}", path.display()),
+            };
+            (analysis, shown)
+        }
+    };
+    let mut warnings = Vec::new();
+    if analysis.asa.revolutions < MIN_REVOLUTIONS {
+        warnings.push(format!(
+            "the average holds {} revolutions of the {} only, fewer than {MIN_REVOLUTIONS}: what \
+             is not synchronous with the shaft is lowered by 1 / sqrt({}) = {:.2} only (20 \
+             revolutions: 0.22); record longer",
+            analysis.asa.revolutions,
+            shaft_name(args.shaft),
+            analysis.asa.revolutions,
+            1.0 / (analysis.asa.revolutions as f64).sqrt()
+        ));
+    }
+    for w in &warnings {
+        eprintln!("warning: {w}");
+    }
     fs::create_dir_all(&args.out).with_context(|| format!("creating {}", args.out.display()))?;
     let summary = Summary {
         input: args.input.display().to_string(),
         channel: args.channel.clone(),
         unit: data.unit.clone(),
-        tachometer: tacho,
+        tachometer,
         shaft: args.shaft,
-        drive: args.drive,
+        drive: args.pulses.is_none().then_some(args.drive),
         teeth,
+        start_time_s: data.start_time_s,
         sample_interval_s: data.sample_interval_s,
         revolutions: analysis.asa.revolutions,
         points_per_rev: analysis.asa.points_per_rev,
         mean_shaft_hz: 1.0 / analysis.asa.mean_revolution_s,
+        warnings,
         indicators: analysis.indicators,
     };
     write_json(&args.out.join("indicators.json"), &summary)?;
@@ -123,6 +257,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     Ok(())
 }
 
+fn shaft_name(shaft: Shaft) -> &'static str {
+    match shaft {
+        Shaft::Pinion => "pinion",
+        Shaft::Gear => "gear",
+    }
+}
+
 /// What `indicators.json` holds.
 #[derive(Serialize)]
 struct Summary {
@@ -131,20 +272,28 @@ struct Summary {
     unit: String,
     tachometer: String,
     shaft: Shaft,
-    drive: u32,
+    /// The drive whose angle was the tachometer (absent with pulses).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    drive: Option<u32>,
     teeth: usize,
+    /// Time of the first sample analysed (s).
+    start_time_s: f64,
     sample_interval_s: f64,
     revolutions: usize,
     points_per_rev: usize,
     mean_shaft_hz: f64,
+    /// What the analysis warned about (also on stderr).
+    warnings: Vec<String>,
     indicators: locogear::signal::Indicators,
 }
 
-/// The two columns of interest and the sampling interval.
+/// The columns of interest and the sampling.
 struct Channels {
     signal: Vec<f64>,
+    /// Empty with a pulse tachometer.
     angle: Vec<f64>,
     unit: String,
+    start_time_s: f64,
     sample_interval_s: f64,
 }
 
@@ -160,7 +309,27 @@ fn split_header(cell: &str) -> (String, String) {
     }
 }
 
-fn read_channels(path: &Path, channel: &str, tacho: &str) -> anyhow::Result<Channels> {
+/// Seconds per unit of a time column.
+fn time_scale(path: &Path, name: &str, unit: &str) -> anyhow::Result<f64> {
+    match unit {
+        "" | "s" => Ok(1.0),
+        "ms" => Ok(1e-3),
+        "us" | "µs" => Ok(1e-6),
+        other => Err(BadInput(format!(
+            "{}: time column `{name}` has unit `{other}`; must be s, ms or us",
+            path.display()
+        ))
+        .into()),
+    }
+}
+
+fn read_channels(
+    path: &Path,
+    time_column: &str,
+    channel: &str,
+    tacho: Option<&str>,
+    start_s: Option<f64>,
+) -> anyhow::Result<Channels> {
     let mut reader = csv::ReaderBuilder::new()
         .trim(csv::Trim::All)
         .from_path(path)
@@ -171,25 +340,23 @@ fn read_channels(path: &Path, channel: &str, tacho: &str) -> anyhow::Result<Chan
         .iter()
         .map(split_header)
         .collect();
-    if headers.first().map(|(n, _)| n.as_str()) != Some("time") {
-        return Err(BadInput(format!(
-            "{}: the first column must be `time [s]`, found `{}`",
-            path.display(),
-            headers.first().map(|(n, _)| n.as_str()).unwrap_or("")
-        ))
-        .into());
-    }
-    let column = |name: &str| {
+    let column = |name: &str, what: &str| {
         headers.iter().position(|(n, _)| n == name).ok_or_else(|| {
-            let available: Vec<&str> = headers[1..].iter().map(|(n, _)| n.as_str()).collect();
+            let available: Vec<&str> = headers.iter().map(|(n, _)| n.as_str()).collect();
             BadInput(format!(
-                "{}: no channel `{name}`; available channels: {}",
+                "{}: no {what} `{name}`; available columns: {}",
                 path.display(),
                 available.join(", ")
             ))
         })
     };
-    let (ci, ai) = (column(channel)?, column(tacho)?);
+    let ti = column(time_column, "time column (--time-column)")?;
+    let scale = time_scale(path, time_column, &headers[ti].1)?;
+    let ci = column(channel, "channel")?;
+    let ai = match tacho {
+        Some(name) => Some(column(name, "tachometer angle channel (or give --pulses)")?),
+        None => None,
+    };
     let (mut time, mut signal, mut angle) = (Vec::new(), Vec::new(), Vec::new());
     for (row, record) in reader.records().enumerate() {
         let record = record.map_err(|e| BadInput(format!("{}: {e}", path.display())))?;
@@ -205,17 +372,98 @@ fn read_channels(path: &Path, channel: &str, tacho: &str) -> anyhow::Result<Chan
                 .into()
             })
         };
-        time.push(cell(0)?);
+        let t = cell(ti)? * scale;
+        if start_s.is_some_and(|start| t < start) {
+            continue;
+        }
+        time.push(t);
         signal.push(cell(ci)?);
-        angle.push(cell(ai)?);
+        if let Some(ai) = ai {
+            angle.push(cell(ai)?);
+        }
+    }
+    if let Some(start) = start_s
+        && time.is_empty()
+    {
+        return Err(BadInput(format!(
+            "--start {start} s: no sample of {} at or after it",
+            path.display()
+        ))
+        .into());
     }
     let sample_interval_s = uniform_step(&time, path)?;
     Ok(Channels {
         signal,
         angle,
         unit: headers[ci].1.clone(),
+        start_time_s: time[0],
         sample_interval_s,
     })
+}
+
+/// Pulse times (s) from `path`: the column `column` of a CSV with a header, or the first cell of
+/// every line (a header line that is not a number is skipped); empty cells are skipped.
+fn read_pulses(path: &Path, column: Option<&str>) -> anyhow::Result<Vec<f64>> {
+    let text = fs::read_to_string(path)
+        .map_err(|e| BadInput(format!("cannot read --pulses {}: {e}", path.display())))?;
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty());
+    let index = match column {
+        Some(name) => {
+            let header = lines.next().map(|(_, l)| l).unwrap_or("");
+            header
+                .split(',')
+                .map(split_header)
+                .position(|(n, _)| n == name)
+                .ok_or_else(|| {
+                    BadInput(format!(
+                        "--pulses {}: no column `{name}` in its header `{header}`",
+                        path.display()
+                    ))
+                })?
+        }
+        None => 0,
+    };
+    let mut pulses = Vec::new();
+    for (i, line) in lines {
+        let cell = line.split(',').nth(index).unwrap_or("").trim();
+        if cell.is_empty() {
+            continue;
+        }
+        match cell.parse::<f64>() {
+            Ok(t) if t.is_finite() => pulses.push(t),
+            _ if i == 0 && column.is_none() => continue,
+            _ => {
+                return Err(BadInput(format!(
+                    "--pulses {}: line {}: `{cell}` is not a pulse time in s",
+                    path.display(),
+                    i + 1
+                ))
+                .into());
+            }
+        }
+    }
+    if let Some(i) = pulses.windows(2).position(|w| w[1] <= w[0]) {
+        return Err(BadInput(format!(
+            "--pulses {}: pulse times must increase, but pulse {} at {} s follows {} s",
+            path.display(),
+            i + 2,
+            pulses[i + 1],
+            pulses[i]
+        ))
+        .into());
+    }
+    if pulses.len() < 2 {
+        return Err(BadInput(format!(
+            "--pulses {}: {} pulse times; need at least 2 (one revolution)",
+            path.display(),
+            pulses.len()
+        ))
+        .into());
+    }
+    Ok(pulses)
 }
 
 /// The mean time step, after checking that every step is within the tolerance of it.
@@ -237,11 +485,11 @@ fn uniform_step(time: &[f64], path: &Path) -> anyhow::Result<f64> {
         .position(|w| ((w[1] - w[0]) / dt - 1.0).abs() > UNIFORM_STEP_TOLERANCE)
     {
         return Err(BadInput(format!(
-            "{}: line {}: time step {} s differs from the mean step {dt} s by more than {} %; \
-             the analysis needs uniform sampling",
+            "{}: time step {} s at t = {} s differs from the mean step {dt} s by more than {} %; \
+             the analysis needs uniform sampling (resample the record first)",
             path.display(),
-            i + 3,
             time[i + 1] - time[i],
+            time[i],
             100.0 * UNIFORM_STEP_TOLERANCE
         ))
         .into());
@@ -261,14 +509,11 @@ fn write_csv(path: &Path, s: &Summary) -> anyhow::Result<()> {
     let mut header = vec!["channel", "shaft", "drive", "teeth", "revolutions"];
     header.extend(named.iter().map(|(n, _)| *n));
     w.write_record(&header)?;
-    let shaft = match s.shaft {
-        Shaft::Pinion => "pinion",
-        Shaft::Gear => "gear",
-    };
+    let shaft = shaft_name(s.shaft);
     let mut row = vec![
         s.channel.clone(),
         shaft.to_string(),
-        s.drive.to_string(),
+        s.drive.map_or(String::new(), |d| d.to_string()),
         s.teeth.to_string(),
         s.revolutions.to_string(),
     ];

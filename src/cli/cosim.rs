@@ -49,8 +49,12 @@ pub struct Args {
     /// Crack depth on drive 1's pinion (mm), overriding the package's parameter set.
     #[arg(long, allow_hyphen_values = true)]
     crack_depth: Option<f64>,
-    /// Output sample rate (Hz) of responses.csv.
-    #[arg(long, default_value_t = 5000.0)]
+    /// Output sample rate (Hz) of responses.csv: the outputs at every communication point are
+    /// low-pass filtered (FIR, >= 60 dB above rate / 2, flat to 0.4 x rate) and decimated;
+    /// 1 / (rate x step) must be a whole number (else refused, naming the nearest rates). The
+    /// default keeps the mesh and its harmonics up to the fourth at 100 km/h; a warning says
+    /// when a rate cannot keep the third with its sidebands.
+    #[arg(long, default_value_t = locogear::simulate::scenario::DEFAULT_SAMPLE_RATE_HZ)]
     sample_rate: f64,
     /// Output folder for responses.csv and summary.json.
     #[arg(long, default_value = "out/cosim")]
@@ -268,6 +272,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             args.algorithm
         ))
     })?;
+    let rated = locogear::simulate::Scenario {
+        step_s: args.step,
+        sample_rate_hz: args.sample_rate,
+        duration_s: args.stop,
+        ..locogear::simulate::Scenario::default()
+    };
+    if let Some(warning) = rated.output_rate_warning() {
+        eprintln!("warning: {warning}");
+    }
     // Installed before anything is unpacked, so that no folder can outlive a signal.
     let interrupt = Interrupt::install()?;
     let system = system_package(args.ssp.as_deref())?;

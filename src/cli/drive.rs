@@ -24,8 +24,11 @@ pub struct Args {
     /// Simulated time [s].
     #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     pub duration: f64,
-    /// Communication step [s] (the internal step is the FMU's `internal_step`, 2e-5 s).
-    #[arg(long, default_value_t = 1e-3, allow_hyphen_values = true)]
+    /// Communication step [s] (the internal step is the FMU's `internal_step`, 2e-5 s). The
+    /// outputs are the FMU's values at the communication points (no filter), so the default
+    /// 1e-4 s (10 kHz, Nyquist 5 kHz) resolves the mesh (849 Hz at the default speed) and its
+    /// harmonics up to the fifth; a warning says when a step cannot resolve the third.
+    #[arg(long, default_value_t = 1e-4, allow_hyphen_values = true)]
     pub step: f64,
     /// Gear (wheelset) speed [rad/s]; 44.4 rad/s is about 100 km/h on 0.625 m wheels.
     #[arg(long, default_value_t = 44.4, allow_hyphen_values = true)]
@@ -98,8 +101,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             return Err(InputError::new(name, x, "must be finite").into());
         }
     }
-    let steps = (args.duration / args.step).round().max(1.0) as u64;
     let mut m = initialised(&args)?;
+    if let Some(warning) = step_warning(&args) {
+        eprintln!("warning: {warning}");
+    }
+    let steps = (args.duration / args.step).round().max(1.0) as u64;
     let mut rows = vec![(0.0, outputs(&m)?)];
     let mut fmu_time = 0.0;
     let mut mean_force = 0.0;
@@ -133,6 +139,27 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         args.motor_torque
     );
     Ok(())
+}
+
+/// A warning when the communication points cannot resolve the third mesh harmonic with its
+/// first-order sidebands: `(3 + 1 / z_pinion) f_m` above the Nyquist frequency `1 / (2 step)`,
+/// with the mesh frequency `f_m = z_gear |gear_speed| / (2 pi)`
+/// (the reference gear pair's teeth: `drive` sets no tooth counts).
+fn step_warning(args: &Args) -> Option<String> {
+    let gear = locogear::gear::GearPairParams::default();
+    let f_mesh = f64::from(gear.gear_teeth) * args.gear_speed.abs() / std::f64::consts::TAU;
+    let needed_hz = (3.0 + 1.0 / f64::from(gear.pinion_teeth.max(1))) * f_mesh;
+    let nyquist_hz = 0.5 / args.step;
+    (nyquist_hz < needed_hz).then(|| {
+        format!(
+            "--step {} s samples the outputs at {} Hz (Nyquist {nyquist_hz:.0} Hz), but the mesh \
+             frequency is {f_mesh:.1} Hz and its third harmonic with sidebands reaches \
+             {needed_hz:.0} Hz: they alias; use --step {:.1e} or shorter",
+            args.step,
+            1.0 / args.step,
+            0.5 / needed_hz
+        )
+    })
 }
 
 fn write_csv(path: &PathBuf, rows: &[(f64, Vec<f64>)]) -> anyhow::Result<()> {

@@ -36,7 +36,10 @@ pub struct Args {
     /// Integration step (s).
     #[arg(long, value_name = "S", allow_hyphen_values = true)]
     step: Option<f64>,
-    /// Output sample rate (Hz).
+    /// Output sample rate (Hz), default 10000: the integration's samples are low-pass filtered
+    /// (FIR, >= 60 dB above rate / 2, flat to 0.4 x rate) and decimated; 1 / (rate x step) must
+    /// be a whole number (else refused, naming the nearest rates). A warning says when the rate
+    /// cannot keep the third mesh harmonic with its sidebands at the run's speed.
     #[arg(long, value_name = "HZ", allow_hyphen_values = true)]
     sample_rate: Option<f64>,
     /// Output folder for responses.csv and summary.json.
@@ -91,6 +94,9 @@ fn sim_error(e: SimError) -> anyhow::Error {
 /// Run the command.
 pub fn run(args: Args) -> anyhow::Result<()> {
     let s = scenario(&args)?;
+    if let Some(warning) = s.output_rate_warning() {
+        eprintln!("warning: {warning}");
+    }
     let bar = if std::io::stderr().is_terminal() {
         let bar = ProgressBar::new(1000);
         bar.set_style(

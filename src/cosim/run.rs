@@ -13,7 +13,9 @@ use crate::master::ssp::{SspError, SspPackage};
 use crate::master::{
     Algorithm, MasterError, Recording, RunConfig, System, Timings, UnpackBudget, Value, VarRef,
 };
+use crate::signal::decimate::Decimator;
 use crate::simulate::channels::channel_specs;
+use crate::simulate::scenario::decimation_factor;
 use crate::simulate::{ChannelStats, Channels, Scenario, main_channel_stats, run_track_length_m};
 use crate::track::TrackModelKind;
 use crate::vehicle::traction::train_resistance_n;
@@ -36,8 +38,9 @@ pub struct CosimOptions {
     /// the FMUs; with `[track] model = "full"` also the track length `locogear simulate` builds
     /// for `stop_s` (the default moving window needs none).
     pub scenario: Scenario,
-    /// Output sample rate (Hz): the recording keeps every n-th communication point,
-    /// n = 1 / (rate step), which must be a whole number (else the run is refused).
+    /// Output sample rate (Hz): the outputs at every communication point are low-pass filtered
+    /// and decimated by n = 1 / (rate step) ([`crate::signal::decimate`]), which must be a whole
+    /// number (else the run is refused, naming the nearest possible rates).
     pub sample_rate_hz: f64,
 }
 
@@ -220,25 +223,13 @@ fn run_config(o: &CosimOptions) -> Result<RunConfig, InputError> {
             format!("must be at most 1 / step = {} Hz", 1.0 / o.step_s),
         ));
     }
-    // Samples only at communication points: 1 / (rate step) must be whole, else the rate written
-    // would not be the rate asked for (8e-5 s at 5 kHz would sample every 2.4e-4 s).
-    let per_sample = 1.0 / (o.sample_rate_hz * o.step_s);
-    let every = per_sample.round().max(1.0);
-    if (per_sample - every).abs() > 1e-6 * every {
-        return Err(InputError::new(
-            "cosim.sample_rate_hz",
-            o.sample_rate_hz,
-            format!(
-                "must be 1 / (n step) for a whole n: the step {} s gives {per_sample} steps per \
-                 sample (nearest rates {} Hz and {} Hz)",
-                o.step_s,
-                1.0 / (per_sample.floor().max(1.0) * o.step_s),
-                1.0 / (per_sample.ceil() * o.step_s)
-            ),
-        ));
-    }
+    // The output is decimated from the communication points: 1 / (rate step) must be whole,
+    // else the rate written would not be the rate asked for (8e-5 s at 5 kHz would sample every
+    // 2.4e-4 s). The same rule and message as `simulate` ([`decimation_factor`]).
+    decimation_factor("cosim.sample_rate_hz", o.sample_rate_hz, o.step_s)?;
+    // Every communication point is recorded and streamed through the decimator.
     let mut config = RunConfig::new(o.stop_s, o.step_s, o.algorithm);
-    config.record_every = every as usize;
+    config.record_every = 1;
     Ok(config)
 }
 
@@ -380,6 +371,62 @@ fn component_io(
     Ok(all)
 }
 
+/// The decimated channels of a run and, for the replay, the full recording.
+struct CosimOutput {
+    decimator: Decimator,
+    channels: Channels,
+    full: Option<Recording>,
+}
+
+impl CosimOutput {
+    /// Streams the points of `part` (a recording moved out of the simulation) through the
+    /// decimator; with `keep` also appends them to the full recording.
+    fn take(&mut self, part: Recording, sources: &[VarRef], keep: bool) -> Result<(), CosimError> {
+        let columns = sources
+            .iter()
+            .map(|var| {
+                part.get(&var.component, &var.variable).ok_or_else(|| {
+                    CosimError::MissingChannel(format!("{}.{}", var.component, var.variable))
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut row = vec![0.0; sources.len()];
+        let channels = &mut self.channels;
+        for (i, &t) in part.time_s.iter().enumerate() {
+            for (x, column) in row.iter_mut().zip(&columns) {
+                *x = column[i];
+            }
+            self.decimator
+                .push(t, &row, &mut |t, y| -> Result<(), CosimError> {
+                    channels.push_row(t, y);
+                    Ok(())
+                })?;
+        }
+        if keep {
+            match &mut self.full {
+                None => self.full = Some(part),
+                Some(full) => {
+                    full.time_s.extend_from_slice(&part.time_s);
+                    for (c, p) in full.channels.iter_mut().zip(part.channels) {
+                        c.values.extend(p.values);
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Emits the rows still held by the decimator.
+    fn finish(&mut self) {
+        let channels = &mut self.channels;
+        // Pushing into memory cannot fail.
+        let _ = self.decimator.finish(&mut |t, y| -> Result<(), ()> {
+            channels.push_row(t, y);
+            Ok(())
+        });
+    }
+}
+
 fn run(
     options: &CosimOptions,
     control: &CosimControl<'_>,
@@ -424,40 +471,47 @@ fn run(
     let mut sim = system.start(&config).map_err(boxed)?;
     let steps = sim.step_count().max(1) as f64;
     let mut done = 0.0;
-    loop {
+    let factor = decimation_factor(
+        "cosim.sample_rate_hz",
+        options.sample_rate_hz,
+        options.step_s,
+    )?;
+    let mut output = CosimOutput {
+        decimator: Decimator::new(factor, sources.len())?,
+        channels: Channels {
+            names: specs.iter().map(|(n, _)| n.clone()).collect(),
+            units: specs.iter().map(|(_, u)| *u).collect(),
+            time_s: Vec::new(),
+            data: vec![Vec::new(); specs.len()],
+        },
+        full: None,
+    };
+    // The recorded points are moved out after every step and streamed through the decimator
+    // (the full recording is kept only for the FMU input/output replay, at 1 / step).
+    let mut finished = false;
+    while !finished {
         if (control.cancelled)() {
             return Err(CosimError::Cancelled {
                 at_s: done * options.step_s,
             });
         }
-        if !sim.step().map_err(boxed)? {
-            break;
+        if sim.step().map_err(boxed)? {
+            done += 1.0;
+            progress(done / steps);
+        } else {
+            finished = true;
         }
-        done += 1.0;
-        progress(done / steps);
+        output.take(sim.take_recorded(), &sources, record_io)?;
     }
     let result = sim.finish().map_err(boxed)?;
+    output.take(result.recording, &sources, record_io)?;
+    output.finish();
     let wall_s = started.elapsed().as_secs_f64();
-    let recording = &result.recording;
-    let io = if record_io {
-        component_io(&system, &sources, recording, options.algorithm)?
-    } else {
-        Vec::new()
+    let io = match &output.full {
+        Some(recording) => component_io(&system, &sources, recording, options.algorithm)?,
+        None => Vec::new(),
     };
-    let mut channels = Channels {
-        names: specs.iter().map(|(n, _)| n.clone()).collect(),
-        units: specs.iter().map(|(_, u)| *u).collect(),
-        time_s: recording.time_s.clone(),
-        data: Vec::with_capacity(specs.len()),
-    };
-    for var in &sources {
-        let values = recording
-            .get(&var.component, &var.variable)
-            .ok_or_else(|| {
-                CosimError::MissingChannel(format!("{}.{}", var.component, var.variable))
-            })?;
-        channels.data.push(values.to_vec());
-    }
+    let channels = output.channels;
     let summary = CosimSummary {
         simulated_s: options.stop_s,
         wall_s,

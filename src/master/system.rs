@@ -794,6 +794,26 @@ impl Simulation {
         &self.recording
     }
 
+    /// Moves the points recorded since the last call out of the simulation (same channels, in
+    /// the same order), so that a caller that streams them on keeps constant memory; the
+    /// recording returned by [`Simulation::finish`] then holds only the points after the last
+    /// call.
+    pub fn take_recorded(&mut self) -> Recording {
+        Recording {
+            time_s: std::mem::take(&mut self.recording.time_s),
+            channels: self
+                .recording
+                .channels
+                .iter_mut()
+                .map(|c| Channel {
+                    var: c.var.clone(),
+                    unit: c.unit.clone(),
+                    values: std::mem::take(&mut c.values),
+                })
+                .collect(),
+        }
+    }
+
     /// Reads the outputs of component `index`: all of them when `all`, else only those that feed
     /// connections (the recorded-only ones are not needed between recorded points).
     fn read_outputs(&mut self, index: usize, all: bool) -> Result<(), FmuError> {

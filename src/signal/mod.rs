@@ -7,10 +7,13 @@
 //! - [`indicators`]: RMS, kurtosis, crest factor, FM0, FM4, M6A, M8A, NA4, NB4, energy ratio,
 //!   sideband level factor, and the frequency-domain statistics of the order spectrum;
 //! - [`analysis`]: one call from in-memory arrays to all of it ([`analyze_angle`]);
-//! - [`synthetic`]: reproducible test signals (speed fluctuation, Gaussian noise).
+//! - [`synthetic`]: reproducible test signals (speed fluctuation, Gaussian noise);
+//! - [`decimate`]: the anti-alias FIR decimator of the `simulate` and `cosim` outputs
+//!   (docs/model.md section 11.5).
 
 pub mod analysis;
 pub mod asa;
+pub mod decimate;
 pub mod derived;
 pub mod indicators;
 pub mod spectrum;

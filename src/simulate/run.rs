@@ -6,7 +6,7 @@ use std::time::Instant;
 use serde::Serialize;
 
 use super::channels::{ChannelSink, Channels, sample_row};
-use super::scenario::{Model, Scenario, ValidatedScenario};
+use super::scenario::{Model, RunSettings, Scenario, ValidatedScenario};
 use super::system::{LocoTrack, Locomotive, SimError};
 use super::track_model::TrackModel;
 use super::zhai_track::ZhaiTrack;
@@ -16,6 +16,7 @@ use crate::drive::{DriveUnit, MeshStiffness};
 use crate::gear::TvmsTable;
 use crate::integrate::{StepError, Zhai, check_step};
 use crate::irregularity::IrregularityProfile;
+use crate::signal::decimate::Decimator;
 use crate::vehicle::dofs::{self, AXLES, BODY_DOFS, ROT};
 use crate::vehicle::traction::train_resistance_n;
 use crate::vehicle::{SpeedController, TractionCharacteristic, Vehicle, VehicleLoads};
@@ -396,7 +397,8 @@ pub fn run_locomotive<T: TrackModel, K: MeshStiffness>(
     perturb: impl FnMut(f64, &mut [f64]) -> bool,
 ) -> Result<RunResult, SimError> {
     let steps = (s.duration_s / s.step_s).round() as u64;
-    let every = ((1.0 / (s.sample_rate_hz * s.step_s)).round() as u64).max(1);
+    let every =
+        RunSettings::new(s.duration_s, s.step_s, s.sample_rate_hz)?.decimation_factor() as u64;
     let mut channels = Channels::with_capacity((steps / every + 1) as usize);
     let summary = run_locomotive_into(s, loco, start_position_m, progress, perturb, &mut channels)?;
     Ok(RunResult { channels, summary })
@@ -457,7 +459,36 @@ impl RunningStats {
     }
 }
 
+/// The output path of a run: every integration step's row through the anti-alias decimator
+/// ([`Decimator`], docs/model.md section 11.5) to the running statistics and the sink, so that
+/// both see the rows at the output rate.
+struct OutputPath<'a> {
+    decimator: Decimator,
+    stats: RunningStats,
+    sink: &'a mut dyn ChannelSink,
+}
+
+impl OutputPath<'_> {
+    fn push(&mut self, t: f64, row: &[f64]) -> std::io::Result<()> {
+        let (stats, sink) = (&mut self.stats, &mut *self.sink);
+        self.decimator.push(t, row, &mut |t, y| {
+            stats.add(y);
+            sink.push(t, y)
+        })
+    }
+
+    fn finish(&mut self) -> std::io::Result<()> {
+        let (stats, sink) = (&mut self.stats, &mut *self.sink);
+        self.decimator.finish(&mut |t, y| {
+            stats.add(y);
+            sink.push(t, y)
+        })
+    }
+}
+
 /// The time loop over a built model, every output row handed to `sink` (see [`run_locomotive`]).
+/// The rows are the integration's samples low-pass filtered and decimated to
+/// `s.sample_rate_hz` (a whole number of steps per sample, checked by [`Scenario::validate`]).
 pub fn run_locomotive_into<T: TrackModel, K: MeshStiffness>(
     s: &Scenario,
     loco: &mut Locomotive<T, K>,
@@ -485,15 +516,19 @@ pub fn run_locomotive_into<T: TrackModel, K: MeshStiffness>(
     let characteristic = TractionCharacteristic::new(&s.traction, radius, ratio);
     let mut controller = SpeedController::new(&s.traction, speed, pull, torque_per_newton);
     let steps = (s.duration_s / s.step_s).round() as u64;
-    let every = ((1.0 / (s.sample_rate_hz * s.step_s)).round() as u64).max(1);
+    let every = RunSettings::new(s.duration_s, s.step_s, s.sample_rate_hz)?.decimation_factor();
     let n = loco.dofs();
     let mut z = Zhai::new(loco, s.step_s, 0.0, &init.u, &init.v).map_err(step_error)?;
-    let mut stats = RunningStats::new();
-    let mut row = Vec::with_capacity(stats.main.len());
+    let width = super::channels::channel_specs().len();
+    let mut output = OutputPath {
+        decimator: Decimator::new(every, width)?,
+        stats: RunningStats::new(),
+        sink,
+    };
+    let mut row = Vec::with_capacity(width);
     let mut record = |t: f64, loco: &Locomotive<T, K>, z: &Zhai| -> Result<(), SimError> {
         sample_row(loco, z.u(), z.v(), z.a(), start_position_m, &mut row);
-        stats.add(&row);
-        sink.push(t, &row)?;
+        output.push(t, &row)?;
         Ok(())
     };
     record(0.0, loco, &z)?;
@@ -528,13 +563,12 @@ pub fn run_locomotive_into<T: TrackModel, K: MeshStiffness>(
             let v = z.v().to_vec();
             z.restart(loco, t, &scratch, &v).map_err(step_error)?;
         }
-        if step % every == 0 {
-            record(t, loco, &z)?;
-        }
+        record(t, loco, &z)?;
         if step % report_every == 0 {
             progress(step as f64 / steps as f64);
         }
     }
+    output.finish()?;
     let wall_s = wall.elapsed().as_secs_f64();
     let simulated_s = steps as f64 * s.step_s;
     let summary = RunSummary {
@@ -547,9 +581,9 @@ pub fn run_locomotive_into<T: TrackModel, K: MeshStiffness>(
         highest_circular_frequency_rad_s: omega_max,
         static_wheel_loads_n: init.wheel_loads_n,
         initial_motor_torque_nm: init.motor_torque_nm,
-        channels: stats.stats(),
+        channels: output.stats.stats(),
     };
-    sink.finish()?;
+    output.sink.finish()?;
     Ok(summary)
 }
 

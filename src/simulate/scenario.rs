@@ -23,6 +23,16 @@ use crate::vehicle::{MotorLayout, SpeedProfile, TractionParams, VehicleParams};
 /// kept mode about 9e3 rad/s) near 0.2, ten times inside Zhai's limit of 2.
 pub const REFERENCE_STEP_S: f64 = 2e-5;
 
+/// Default output rate of `simulate` and `cosim` (Hz): the anti-alias decimator keeps up to
+/// `0.4 x 10 kHz = 4 kHz`, the mesh frequency (849 Hz at 100 km/h) and its harmonics and
+/// first-order sidebands up to the fourth (3.43 kHz at 100 km/h); the third with its sidebands
+/// up to 155 km/h. See [`Scenario::output_rate_warning`].
+pub const DEFAULT_SAMPLE_RATE_HZ: f64 = 10_000.0;
+
+/// Mesh harmonics the output rate must keep (with their first-order sidebands) before
+/// [`Scenario::output_rate_warning`] warns: three (docs/model.md section 11.5).
+pub const KEPT_MESH_HARMONICS: f64 = 3.0;
+
 /// Largest target acceleration of a speed profile \[m/s^2\]: 0.6 m/s^2 of the 90 t reference
 /// locomotive is about 55 kN of tractive effort on top of the 69 kN train pull at 100 km/h; much
 /// more reverses the mesh torque within a period.
@@ -41,8 +51,11 @@ pub struct Scenario {
     pub speed_profile: SpeedProfile,
     /// Integration step (s). Default [`REFERENCE_STEP_S`].
     pub step_s: f64,
-    /// Output sample rate (Hz). Default 5000 (Nyquist 2.5 kHz, above the second mesh harmonic);
-    /// must divide into whole steps (rounded to the nearest step).
+    /// Output sample rate (Hz). Default [`DEFAULT_SAMPLE_RATE_HZ`] (10 kHz: passband to 4 kHz,
+    /// above the third mesh harmonic, 2.55 kHz at 100 km/h). `1 / (sample_rate_hz step_s)` must
+    /// be a whole number `M` (else refused, naming the nearest possible rates); the integration's
+    /// samples are low-pass filtered and decimated by `M` ([`crate::signal::decimate`]), never
+    /// simply kept every `M`-th step.
     pub sample_rate_hz: f64,
     /// Locomotive bodies and suspension.
     pub vehicle: VehicleParams,
@@ -74,7 +87,7 @@ impl Default for Scenario {
             duration_s: 10.0,
             speed_profile: SpeedProfile::default(),
             step_s: REFERENCE_STEP_S,
-            sample_rate_hz: 5000.0,
+            sample_rate_hz: DEFAULT_SAMPLE_RATE_HZ,
             vehicle: VehicleParams::default(),
             traction: TractionParams::default(),
             track: TrackParams::default(),
@@ -157,6 +170,51 @@ impl Scenario {
         self.speed_profile
             .distance_m(self.speed_m_s(), self.duration_s)
     }
+
+    /// Highest target speed over the run (m/s): `speed_kmh`, or the top of the speed profile
+    /// (sampled at 1000 points).
+    pub fn top_speed_m_s(&self) -> f64 {
+        (0..=1000)
+            .map(|i| self.target_speed_m_s(self.duration_s * f64::from(i) / 1000.0))
+            .fold(self.speed_m_s(), f64::max)
+    }
+
+    /// Mesh frequency at `speed_m_s` (Hz): `f_m = z_gear v / (2 pi R)`, the axle gear's teeth
+    /// passing per second (docs/model.md section 4; 849 Hz at 100 km/h with 120 teeth and
+    /// R = 0.625 m).
+    pub fn mesh_frequency_hz(&self, speed_m_s: f64) -> f64 {
+        f64::from(self.gear.gear_teeth) * speed_m_s
+            / (2.0 * std::f64::consts::PI * self.vehicle.wheel_radius_m)
+    }
+
+    /// A warning when the output rate cannot keep the mesh: the anti-alias decimator passes up to
+    /// `0.4 sample_rate_hz` ([`crate::signal::decimate::PASSBAND_FRACTION`]), and the output
+    /// should hold the [`KEPT_MESH_HARMONICS`] first mesh harmonics with their first-order
+    /// sidebands (pinion shaft orders) at the top speed, `f = (3 + 1 / z_pinion) f_m`; `None`
+    /// when it does. The lowest rate that does is named (a whole number of steps per sample).
+    pub fn output_rate_warning(&self) -> Option<String> {
+        let v = self.top_speed_m_s();
+        let f_mesh = self.mesh_frequency_hz(v);
+        let needed_hz =
+            (KEPT_MESH_HARMONICS + 1.0 / f64::from(self.gear.pinion_teeth.max(1))) * f_mesh;
+        let passband = crate::signal::decimate::PASSBAND_FRACTION;
+        let kept_hz = passband * self.sample_rate_hz;
+        if kept_hz >= needed_hz {
+            return None;
+        }
+        let steps = (1.0 / (self.step_s * needed_hz / passband))
+            .floor()
+            .max(1.0);
+        Some(format!(
+            "the output rate {} Hz keeps frequencies up to {kept_hz:.0} Hz only, but at {:.1} km/h \
+             the mesh frequency is {f_mesh:.1} Hz and its third harmonic with sidebands reaches \
+             {needed_hz:.0} Hz: they are filtered out (not aliased); use a rate of at least {} Hz \
+             (sample_rate_hz = 1 / ({steps} x step))",
+            self.sample_rate_hz,
+            3.6 * v,
+            1.0 / (steps * self.step_s)
+        ))
+    }
 }
 
 /// Range of the integration step (s): [`STEP_MIN_S`, `STEP_MAX_S`].
@@ -187,13 +245,14 @@ impl RunSettings {
         InputError::check_positive("duration_s", duration_s)?;
         InputError::check_range("step_s", step_s, STEP_MIN_S, STEP_MAX_S)?;
         InputError::check_positive("sample_rate_hz", sample_rate_hz)?;
-        if sample_rate_hz * step_s > 1.0 {
+        if sample_rate_hz * step_s > 1.0 + 1e-9 {
             return Err(InputError::new(
                 "sample_rate_hz",
                 sample_rate_hz,
                 format!("must be at most 1 / step_s = {} Hz", 1.0 / step_s),
             ));
         }
+        decimation_factor("sample_rate_hz", sample_rate_hz, step_s)?;
         Ok(Self {
             duration_s,
             step_s,
@@ -215,6 +274,47 @@ impl RunSettings {
     pub fn sample_rate_hz(&self) -> f64 {
         self.sample_rate_hz
     }
+
+    /// Integration steps per output sample, `M = 1 / (sample_rate_hz step_s)` (whole).
+    pub fn decimation_factor(&self) -> usize {
+        (1.0 / (self.sample_rate_hz * self.step_s)).round() as usize
+    }
+}
+
+/// The whole number of steps of `step_s` per output sample at `rate_hz`, or an error naming
+/// `field`, the rate and the nearest possible rates: the output is written at the rate asked for
+/// or not at all (the `simulate` and `cosim` outputs share this rule). At most
+/// [`crate::signal::decimate::MAX_FACTOR`] steps per sample.
+pub fn decimation_factor(field: &str, rate_hz: f64, step_s: f64) -> Result<usize, InputError> {
+    let per_sample = 1.0 / (rate_hz * step_s);
+    let whole = per_sample.round().max(1.0);
+    if (per_sample - whole).abs() > 1e-6 * whole {
+        let (below, above) = (per_sample.ceil(), per_sample.floor().max(1.0));
+        return Err(InputError::new(
+            field,
+            rate_hz,
+            format!(
+                "must be 1 / (n x step) for a whole n: the step {step_s} s gives {per_sample:.4} \
+                 steps per sample; the nearest possible rates are {:.2} Hz (n = {below}) and \
+                 {:.2} Hz (n = {above})",
+                1.0 / (below * step_s),
+                1.0 / (above * step_s)
+            ),
+        ));
+    }
+    let max = crate::signal::decimate::MAX_FACTOR;
+    if whole as usize > max {
+        return Err(InputError::new(
+            field,
+            rate_hz,
+            format!(
+                "must be at least 1 / ({max} x step) = {} Hz: the anti-alias decimator takes at \
+                 most {max} steps per sample",
+                1.0 / (max as f64 * step_s)
+            ),
+        ));
+    }
+    Ok(whole as usize)
 }
 
 /// The model part of a scenario (everything but the run settings), checked once and with the

@@ -121,6 +121,45 @@ pub fn most_sensitive<'a>(
         .find(|t| t.channel == channel && t.log_sensitivity.is_finite())
 }
 
+/// Probability that `|rho| >= rho_min` arises by chance for `n` cases when the indicator has no
+/// trend (its ranks a random permutation, no ties): the two-sided p-value of Spearman's rho from
+/// its exact permutation distribution, `rho = 1 - 6 D / (n (n^2 - 1))` with `D = sum d_i^2`,
+/// counted over all `n!` rank orders for `n <= 10` (Kendall, *Rank Correlation Methods*, 1948,
+/// ch. 4; Zar, "Significance testing of the Spearman rank correlation coefficient", J. Am. Stat.
+/// Assoc. 67 (1972) 578-580), and for larger `n` the normal approximation
+/// `2 (1 - Phi(rho_min sqrt(n - 1)))`. At 3 cases a perfect order (`rho = 1`) comes by chance
+/// with probability 1/3 and `|rho| >= 0.8` is the same event; at 5 cases `rho = 1` has
+/// `p = 2/120 = 0.017`, `|rho| >= 0.8` has `p = 16/120 = 0.13`.
+pub fn chance_probability(n: usize, rho_min: f64) -> f64 {
+    if n < 2 || rho_min <= 0.0 {
+        return 1.0;
+    }
+    let nf = n as f64;
+    if n > 10 {
+        return 2.0 * (1.0 - super::detection::normal_cdf(rho_min * (nf - 1.0).sqrt()));
+    }
+    // rho >= r  <=>  D <= (1 - r) n (n^2 - 1) / 6; the distribution is symmetric about 0, so
+    // P(|rho| >= r) = 2 P(rho >= r) for r > 0.
+    let low = ((1.0 - rho_min) * nf * (nf * nf - 1.0) / 6.0 + 1e-9).floor() as i64;
+    fn count(n: usize, pos: usize, used: u32, d: i64, low: i64) -> u64 {
+        if d > low {
+            return 0;
+        }
+        if pos == n {
+            return 1;
+        }
+        (0..n)
+            .filter(|r| used & (1 << r) == 0)
+            .map(|r| {
+                let diff = r as i64 - pos as i64;
+                count(n, pos + 1, used | (1 << r), d + diff * diff, low)
+            })
+            .sum()
+    }
+    let total: f64 = (1..=n).map(|k| k as f64).product();
+    (2.0 * count(n, 0, 0, 0, low) as f64 / total).min(1.0)
+}
+
 /// Spearman's rank correlation: Pearson's correlation of the (mean-tied) ranks. NaN when either
 /// side is constant or any value is NaN.
 pub fn spearman(x: &[f64], y: &[f64]) -> f64 {

@@ -144,6 +144,26 @@ fn spearman_matches_hand_computed_rank_correlations() {
 }
 
 #[test]
+fn the_chance_of_a_monotone_trend_follows_the_permutation_distribution() {
+    use super::ranking::chance_probability;
+    // Counted by hand: 3 cases, rho in {1, 0.5, -0.5, -1}, |rho| >= 0.8 for 2 of the 6 orders;
+    // 5 cases, |rho| = 1 for 2 of 120, |rho| >= 0.8 (sum d^2 <= 4) for 2 x 8 of 120 (the
+    // identity, 4 adjacent swaps, 3 pairs of disjoint adjacent swaps, and their reversals).
+    assert!((chance_probability(3, 0.8) - 1.0 / 3.0).abs() < 1e-12);
+    assert!((chance_probability(5, 1.0) - 2.0 / 120.0).abs() < 1e-12);
+    assert!((chance_probability(5, 0.8) - 16.0 / 120.0).abs() < 1e-12);
+    // Zar (1972), Table 1: the two-sided 5 % critical rho is 0.886 at n = 6 and 0.648 at
+    // n = 10, so p(0.886) and p(0.648) are at most 0.05 and p just below them above it.
+    assert!(chance_probability(6, 0.886) <= 0.05);
+    assert!(chance_probability(6, 0.8) > 0.05);
+    assert!(chance_probability(10, 0.648) <= 0.05);
+    assert!(chance_probability(10, 0.6) > 0.05);
+    // Large n: the normal approximation, decreasing with n.
+    assert!(chance_probability(20, 0.8) < chance_probability(10, 0.8));
+    assert_eq!(chance_probability(5, 0.0), 1.0);
+}
+
+#[test]
 fn every_case_runs_the_base_scenario_with_only_its_crack_changed() {
     use super::case::case_scenario;
     let mut cfg = StudyConfig::default();

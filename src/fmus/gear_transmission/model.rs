@@ -279,7 +279,10 @@ impl FmuModel for GearTransmission {
             version: env!("CARGO_PKG_VERSION"),
             start_time_s: 0.0,
             stop_time_s: 1.0,
-            step_size_s: 1e-3,
+            // 1e-4 s (10 kHz output at the communication points, Nyquist 5 kHz): the mesh
+            // (849 Hz at 100 km/h) and its harmonics up to the fifth are resolved; 1e-3 s, which
+            // fmpy takes as its output interval, showed the mesh at 152 Hz (docs/model.md 11.5).
+            step_size_s: 1e-4,
         }
     }
 

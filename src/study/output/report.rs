@@ -7,7 +7,8 @@ use std::path::{Path, PathBuf};
 
 use super::OutputError;
 use super::figures::FigureSet;
-use crate::study::ranking::{IndicatorTrend, MONOTONE_RHO, most_sensitive};
+use crate::study::config::MAX_CASES;
+use crate::study::ranking::{IndicatorTrend, MONOTONE_RHO, chance_probability, most_sensitive};
 use crate::study::{CrackGrowth, StudyResult};
 
 /// Rows of the per-channel table of the most sensitive indicators.
@@ -187,6 +188,26 @@ fn sensitivity(s: &mut String, r: &StudyResult) {
          Spearman's rank correlation rho of the indicator with crack size over all cases. \
          Indicators with |rho| >= {MONOTONE_RHO} (a monotone trend) rank first, each group by \
          |ln |R|| (a halving counts as a doubling).\n"
+    );
+    let n = r.config.cases;
+    let chance = chance_probability(n, MONOTONE_RHO);
+    let _ = writeln!(
+        s,
+        "With {n} cases an indicator without any trend reaches |rho| >= {MONOTONE_RHO} by chance \
+         with probability p = {chance:.3} (exact permutation distribution of Spearman's rho), \
+         and a perfect order |rho| = 1 with p = {:.3}{}\n",
+        chance_probability(n, 1.0),
+        if chance > 0.05 {
+            format!(
+                ": at this case count a monotone ranking alone does not show a trend (p > 0.05); \
+                 {} cases bring p below 0.05",
+                (n..=MAX_CASES)
+                    .find(|&m| chance_probability(m, MONOTONE_RHO) <= 0.05)
+                    .unwrap_or(MAX_CASES)
+            )
+        } else {
+            ".".to_string()
+        }
     );
     for channel in &r.config.channels {
         let top: Vec<&IndicatorTrend> = r.channel_trends(channel).take(TOP_ROWS).collect();

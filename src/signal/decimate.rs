@@ -1,0 +1,431 @@
+//! Anti-alias decimation of a multichannel stream by a whole factor `M` (docs/model.md section
+//! 11.5): a linear-phase FIR low-pass designed by the window method with a Kaiser window, applied
+//! only at the kept samples (the direct polyphase form), one input row at a time with constant
+//! memory.
+//!
+//! Design (Kaiser, "Nonrecursive digital filter design using the I0-sinh window function", Proc.
+//! IEEE ISCAS 1974, 20-23; the formulas as in Oppenheim & Schafer, "Discrete-Time Signal
+//! Processing", 3rd ed., 2010, section 7.6.1): for the output rate `fs_out = fs_in / M`, passband
+//! edge `f_p = 0.4 fs_out` ([`PASSBAND_FRACTION`]) and stopband edge `f_s = 0.5 fs_out` (the
+//! output Nyquist frequency, [`STOPBAND_FRACTION`]), with the design attenuation
+//! `A = 70 dB` ([`DESIGN_ATTENUATION_DB`]),
+//!
+//! ```text
+//! dw    = 2 pi (f_s - f_p) / fs_in = 2 pi 0.1 / M            transition width (rad/sample)
+//! N - 1 = ceil((A - 7.95) / (2.285 dw)), rounded up to even  so the delay D = (N - 1) / 2 is whole
+//! beta  = 0.1102 (A - 8.7)                                   (A > 50 dB)
+//! w[n]  = I0(beta sqrt(1 - ((n - D) / D)^2)) / I0(beta)      n = 0..N-1
+//! h[n]  = w[n] 2 f_c sinc(2 f_c (n - D)),  f_c = (f_p + f_s) / (2 fs_in) = 0.45 / M
+//! ```
+//!
+//! normalised to `sum h = 1` (unit gain at 0 Hz). The filter is symmetric, so its delay is exactly
+//! `D` input samples at every frequency: output `k` is `y_k = sum_n h[n] x[k M + D - n]`, stamped
+//! with the time of input `k M`, on the same time grid as keeping every `M`-th sample. The design
+//! gives a stopband attenuation of at least 60 dB from `0.5 fs_out` to `fs_in / 2` and a passband
+//! ripple below 0.01 dB up to `0.4 fs_out` ([`Decimator::taps`], checked in the tests over a
+//! dense frequency grid). At the two ends of the record the input is continued by point
+//! reflection, `x[-i] = 2 x[0] - x[i]` and `x[L + i] = 2 x[L] - x[L - i]`, which keeps a
+//! straight line straight (positions and angles that grow with time are not bent at the ends).
+//! Factor 1 passes every row through unchanged.
+
+use std::f64::consts::PI;
+
+use crate::InputError;
+
+/// Passband edge as a fraction of the output rate: content up to `0.4 fs_out` is kept.
+pub const PASSBAND_FRACTION: f64 = 0.4;
+/// Stopband edge as a fraction of the output rate: the output Nyquist frequency.
+pub const STOPBAND_FRACTION: f64 = 0.5;
+/// Stopband attenuation the design aims at (dB); the guaranteed figure is
+/// [`GUARANTEED_ATTENUATION_DB`].
+pub const DESIGN_ATTENUATION_DB: f64 = 70.0;
+/// Stopband attenuation the decimator guarantees from `0.5 fs_out` up (dB), checked in the tests.
+pub const GUARANTEED_ATTENUATION_DB: f64 = 60.0;
+/// Largest decimation factor: the filter has about `43 M` taps and keeps as many rows, so
+/// `M = 1000` (a 50 Hz output at the 2e-5 s reference step) holds about 43,000 rows.
+pub const MAX_FACTOR: usize = 1000;
+
+/// Modified Bessel function of the first kind, order 0, by its power series
+/// `I0(x) = sum_k ((x/2)^k / k!)^2` (Abramowitz & Stegun 9.6.12), summed until the terms fall
+/// below 1e-17 of the sum.
+fn bessel_i0(x: f64) -> f64 {
+    let half = 0.5 * x;
+    let (mut sum, mut term, mut k) = (1.0, 1.0, 1.0);
+    loop {
+        term *= (half / k) * (half / k);
+        sum += term;
+        if term < 1e-17 * sum {
+            return sum;
+        }
+        k += 1.0;
+    }
+}
+
+/// `sin(pi x) / (pi x)`, 1 at 0.
+fn sinc(x: f64) -> f64 {
+    if x == 0.0 {
+        1.0
+    } else {
+        (PI * x).sin() / (PI * x)
+    }
+}
+
+/// The anti-alias low-pass for decimation by `factor` (module doc): `N` odd taps, symmetric,
+/// summing to 1. Factor 1 gives the single tap `[1]`.
+pub fn design_taps(factor: usize) -> Result<Vec<f64>, InputError> {
+    if !(1..=MAX_FACTOR).contains(&factor) {
+        return Err(InputError::new(
+            "decimation factor",
+            factor,
+            format!("must be within 1..={MAX_FACTOR}"),
+        ));
+    }
+    if factor == 1 {
+        return Ok(vec![1.0]);
+    }
+    let m = factor as f64;
+    let a = DESIGN_ATTENUATION_DB;
+    let dw = 2.0 * PI * (STOPBAND_FRACTION - PASSBAND_FRACTION) / m;
+    let mut order = ((a - 7.95) / (2.285 * dw)).ceil() as usize;
+    if order % 2 == 1 {
+        order += 1;
+    }
+    let delay = order / 2;
+    let beta = 0.1102 * (a - 8.7);
+    let fc = 0.5 * (PASSBAND_FRACTION + STOPBAND_FRACTION) / m;
+    let i0_beta = bessel_i0(beta);
+    let mut taps: Vec<f64> = (0..=order)
+        .map(|n| {
+            let r = (n as f64 - delay as f64) / delay as f64;
+            let w = bessel_i0(beta * (1.0 - r * r).max(0.0).sqrt()) / i0_beta;
+            w * 2.0 * fc * sinc(2.0 * fc * (n as f64 - delay as f64))
+        })
+        .collect();
+    let sum: f64 = taps.iter().sum();
+    for h in &mut taps {
+        *h /= sum;
+    }
+    Ok(taps)
+}
+
+/// Magnitude of the response `|H(e^{j 2 pi f})|` of the FIR `taps` at `f_cycles_per_sample`
+/// (the frequency over the input rate, 0 to 0.5).
+pub fn magnitude(taps: &[f64], f_cycles_per_sample: f64) -> f64 {
+    let w = 2.0 * PI * f_cycles_per_sample;
+    let (re, im) = taps
+        .iter()
+        .enumerate()
+        .fold((0.0, 0.0), |(re, im), (n, &h)| {
+            let p = w * n as f64;
+            (re + h * p.cos(), im - h * p.sin())
+        });
+    re.hypot(im)
+}
+
+/// Streaming decimator of rows of `width` channels (module doc). Push the rows of a uniformly
+/// sampled record in time order with [`Decimator::push`], then call [`Decimator::finish`] once;
+/// both hand every output row to `emit` as soon as it is complete (output `k` waits for `D` rows
+/// after input `k M`).
+#[derive(Debug, Clone)]
+pub struct Decimator {
+    factor: usize,
+    taps: Vec<f64>,
+    width: usize,
+    /// The last `N` input rows, row `i` at slot `i mod N`.
+    ring: Vec<f64>,
+    /// Their times.
+    times: Vec<f64>,
+    /// Input row 0 (the centre of the reflection at the start).
+    first: Vec<f64>,
+    /// Input rows seen.
+    count: u64,
+    /// Index `k` of the next output row.
+    next_out: u64,
+    acc: Vec<f64>,
+}
+
+impl Decimator {
+    /// A decimator by `factor` (1..=[`MAX_FACTOR`]) for rows of `width` channels.
+    pub fn new(factor: usize, width: usize) -> Result<Self, InputError> {
+        let taps = design_taps(factor)?;
+        let n = taps.len();
+        Ok(Self {
+            factor,
+            taps,
+            width,
+            ring: vec![0.0; n * width],
+            times: vec![0.0; n],
+            first: Vec::with_capacity(width),
+            count: 0,
+            next_out: 0,
+            acc: vec![0.0; width],
+        })
+    }
+
+    /// The decimation factor `M`.
+    pub fn factor(&self) -> usize {
+        self.factor
+    }
+
+    /// The filter's taps (`N` of them, symmetric, summing to 1).
+    pub fn taps(&self) -> &[f64] {
+        &self.taps
+    }
+
+    /// The filter's delay `D = (N - 1) / 2` in input rows (compensated: outputs carry the time
+    /// of input `k M`).
+    pub fn delay(&self) -> usize {
+        (self.taps.len() - 1) / 2
+    }
+
+    /// Takes input row `row` (its `width` channels) at time `t_s`; emits the output rows it
+    /// completes. An error of `emit` stops and is returned.
+    pub fn push<E>(
+        &mut self,
+        t_s: f64,
+        row: &[f64],
+        emit: &mut dyn FnMut(f64, &[f64]) -> Result<(), E>,
+    ) -> Result<(), E> {
+        debug_assert_eq!(row.len(), self.width);
+        if self.factor == 1 {
+            self.count += 1;
+            return emit(t_s, row);
+        }
+        let n = self.taps.len() as u64;
+        let slot = (self.count % n) as usize;
+        self.ring[slot * self.width..(slot + 1) * self.width].copy_from_slice(row);
+        self.times[slot] = t_s;
+        if self.count == 0 {
+            self.first.clear();
+            self.first.extend_from_slice(row);
+        }
+        let newest = self.count;
+        self.count += 1;
+        let (m, d) = (self.factor as u64, self.delay() as u64);
+        while self.next_out * m + d <= newest {
+            self.emit_next(newest, false, emit)?;
+        }
+        Ok(())
+    }
+
+    /// Emits the output rows still waiting for rows after the end (the record continued by
+    /// point reflection about its last row). Call once, after the last [`Decimator::push`].
+    pub fn finish<E>(
+        &mut self,
+        emit: &mut dyn FnMut(f64, &[f64]) -> Result<(), E>,
+    ) -> Result<(), E> {
+        if self.factor == 1 || self.count == 0 {
+            return Ok(());
+        }
+        let last = self.count - 1;
+        while self.next_out * self.factor as u64 <= last {
+            self.emit_next(last, true, emit)?;
+        }
+        Ok(())
+    }
+
+    /// Computes and emits output `next_out`; `last` is the newest input row, the end of the
+    /// record when `at_end`.
+    fn emit_next<E>(
+        &mut self,
+        last: u64,
+        at_end: bool,
+        emit: &mut dyn FnMut(f64, &[f64]) -> Result<(), E>,
+    ) -> Result<(), E> {
+        let n = self.taps.len() as u64;
+        let (m, d) = (self.factor as u64, self.delay() as i64);
+        let centre = (self.next_out * m) as i64;
+        let w = self.width;
+        self.acc.iter_mut().for_each(|a| *a = 0.0);
+        let inside = centre - d >= 0 && centre + d <= last as i64;
+        if inside {
+            for (j, &h) in self.taps.iter().enumerate() {
+                // Tap j multiplies x[centre + D - j].
+                let i = (centre + d - j as i64) as u64;
+                let s = (i % n) as usize;
+                for (a, x) in self.acc.iter_mut().zip(&self.ring[s * w..(s + 1) * w]) {
+                    *a += h * x;
+                }
+            }
+        } else {
+            let last_i = last as i64;
+            let last_slot = (last % n) as usize;
+            for (j, &h) in self.taps.iter().enumerate() {
+                let (sign, c_first, c_last, i) = reflect(
+                    centre + d - j as i64,
+                    if at_end { last_i } else { i64::MAX },
+                );
+                let s = (i as u64 % n) as usize;
+                for c in 0..w {
+                    let x = sign * self.ring[s * w + c]
+                        + c_first * self.first[c]
+                        + c_last * self.ring[last_slot * w + c];
+                    self.acc[c] += h * x;
+                }
+            }
+        }
+        let t = self.times[((centre as u64) % n) as usize];
+        self.next_out += 1;
+        emit(t, &self.acc)
+    }
+}
+
+/// The extended record at index `i` as `sign x[j] + c_first x[0] + c_last x[last]` with
+/// `0 <= j <= last` (point reflection about both ends, repeated for records shorter than the
+/// filter): returns `(sign, c_first, c_last, j)`.
+fn reflect(mut i: i64, last: i64) -> (f64, f64, f64, i64) {
+    let (mut sign, mut c_first, mut c_last) = (1.0, 0.0, 0.0);
+    if last == 0 {
+        return (0.0, 1.0, 0.0, 0);
+    }
+    loop {
+        if i < 0 {
+            c_first += 2.0 * sign;
+            sign = -sign;
+            i = -i;
+        } else if i > last {
+            c_last += 2.0 * sign;
+            sign = -sign;
+            i = 2 * last - i;
+        } else {
+            return (sign, c_first, c_last, i);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Decimates one channel in one go.
+    fn decimate(x: &[f64], factor: usize) -> Vec<f64> {
+        let mut d = Decimator::new(factor, 1).unwrap();
+        let mut out = Vec::new();
+        let mut emit = |_t: f64, y: &[f64]| -> Result<(), ()> {
+            out.push(y[0]);
+            Ok(())
+        };
+        for (i, &v) in x.iter().enumerate() {
+            d.push(i as f64, &[v], &mut emit).unwrap();
+        }
+        d.finish(&mut emit).unwrap();
+        out
+    }
+
+    #[test]
+    fn bessel_i0_matches_tabulated_values() {
+        // Abramowitz & Stegun Table 9.8: I0(1) = 1.266065878, I0(5) = 27.23987182.
+        assert!((bessel_i0(1.0) - 1.266_065_878).abs() < 1e-9);
+        assert!((bessel_i0(5.0) - 27.239_871_82).abs() < 1e-7);
+        assert_eq!(bessel_i0(0.0), 1.0);
+    }
+
+    #[test]
+    fn the_design_meets_its_stopband_and_passband_over_a_dense_grid() {
+        for factor in [2, 3, 5, 10, 50] {
+            let taps = design_taps(factor).unwrap();
+            assert_eq!(taps.len() % 2, 1);
+            let m = factor as f64;
+            let grid = 4000;
+            let mut worst_stop: f64 = 0.0;
+            let mut worst_pass: f64 = 0.0;
+            for i in 0..=grid {
+                // Stopband: 0.5 fs_out .. fs_in / 2.
+                let f =
+                    STOPBAND_FRACTION / m + (0.5 - STOPBAND_FRACTION / m) * i as f64 / grid as f64;
+                worst_stop = worst_stop.max(magnitude(&taps, f));
+                // Passband: 0 .. 0.4 fs_out.
+                let f = PASSBAND_FRACTION / m * i as f64 / grid as f64;
+                worst_pass = worst_pass.max((magnitude(&taps, f) - 1.0).abs());
+            }
+            let stop_db = -20.0 * worst_stop.log10();
+            let ripple_db = 20.0 * (1.0 + worst_pass).log10();
+            assert!(
+                stop_db >= GUARANTEED_ATTENUATION_DB,
+                "M = {factor}: stopband {stop_db:.1} dB"
+            );
+            assert!(ripple_db < 0.01, "M = {factor}: ripple {ripple_db} dB");
+        }
+    }
+
+    #[test]
+    fn a_tone_above_the_output_nyquist_frequency_is_attenuated_by_60_db() {
+        // 50 kHz in, 10 kHz out (M = 5): a 5.2 kHz tone (above 5 kHz) of amplitude 1 against a
+        // 2 kHz tone (in the passband) of amplitude 1.
+        let (fs, m) = (50_000.0, 5);
+        let n = 50_000;
+        let tone = |f: f64| -> Vec<f64> {
+            (0..n)
+                .map(|i| (2.0 * PI * f * i as f64 / fs).sin())
+                .collect()
+        };
+        let rms_mid = |y: &[f64]| {
+            let mid = &y[y.len() / 4..3 * y.len() / 4];
+            (mid.iter().map(|v| v * v).sum::<f64>() / mid.len() as f64).sqrt()
+        };
+        let high = decimate(&tone(5200.0), m);
+        let low = decimate(&tone(2000.0), m);
+        assert_eq!(high.len(), n / m);
+        let ratio_db = 20.0 * (rms_mid(&high) / rms_mid(&low)).log10();
+        assert!(ratio_db <= -60.0, "attenuation {ratio_db:.1} dB");
+        // Kept every 5th sample, the 5.2 kHz tone would alias to 4.8 kHz at full amplitude.
+        let kept: Vec<f64> = tone(5200.0).iter().step_by(m).copied().collect();
+        assert!(rms_mid(&kept) > 0.7);
+        // The passband tone keeps its amplitude (1 / sqrt 2 RMS) within 0.1 %.
+        assert!((rms_mid(&low) * 2f64.sqrt() - 1.0).abs() < 1e-3);
+    }
+
+    #[test]
+    fn the_delay_is_compensated_and_lines_stay_lines() {
+        // A passband tone comes out in phase with the kept samples, point by point.
+        let (fs, m, f) = (50_000.0, 5, 1000.0);
+        let x: Vec<f64> = (0..20_000)
+            .map(|i| (2.0 * PI * f * i as f64 / fs).sin())
+            .collect();
+        let y = decimate(&x, m);
+        let kept: Vec<f64> = x.iter().step_by(m).copied().collect();
+        let mid = y.len() / 4..3 * y.len() / 4;
+        let e = (mid.clone().map(|i| (y[i] - kept[i]).powi(2)).sum::<f64>()
+            / mid.clone().map(|i| kept[i].powi(2)).sum::<f64>())
+        .sqrt();
+        assert!(e < 1e-3, "e = {e}");
+        // A ramp (an angle at constant speed) is kept exactly, ends included.
+        let ramp: Vec<f64> = (0..1003).map(|i| 3.0 + 0.25 * i as f64).collect();
+        let y = decimate(&ramp, m);
+        assert_eq!(y.len(), 201);
+        for (k, v) in y.iter().enumerate() {
+            let want = 3.0 + 0.25 * (k * m) as f64;
+            assert!((v - want).abs() < 1e-9 * want, "k = {k}: {v} vs {want}");
+        }
+    }
+
+    #[test]
+    fn streaming_gives_the_times_of_the_kept_rows_and_short_records_work() {
+        let mut d = Decimator::new(4, 2).unwrap();
+        let mut times = Vec::new();
+        let mut emit = |t: f64, y: &[f64]| -> Result<(), ()> {
+            assert_eq!(y.len(), 2);
+            times.push(t);
+            Ok(())
+        };
+        // Shorter than the filter (175 taps at M = 4): reflections on both ends.
+        for i in 0..10 {
+            d.push(i as f64 * 0.5, &[1.0, i as f64], &mut emit).unwrap();
+        }
+        d.finish(&mut emit).unwrap();
+        assert_eq!(times, vec![0.0, 2.0, 4.0]);
+        // Factor 1 passes rows through.
+        let mut d = Decimator::new(1, 1).unwrap();
+        let mut out = Vec::new();
+        for i in 0..3 {
+            d.push(i as f64, &[i as f64 * 2.0], &mut |t, y| -> Result<(), ()> {
+                out.push((t, y[0]));
+                Ok(())
+            })
+            .unwrap();
+        }
+        assert_eq!(out, vec![(0.0, 0.0), (1.0, 2.0), (2.0, 4.0)]);
+        assert!(Decimator::new(0, 1).is_err());
+        assert!(Decimator::new(MAX_FACTOR + 1, 1).is_err());
+    }
+}
