@@ -92,7 +92,7 @@ def simulate(config: Config = None, **overrides: Any) -> tuple:
     ``overrides`` set top-level keys. The main ones and their units:
       - ``speed_kmh`` [km/h] (default 100), ``duration_s`` [s] (default 10),
       - ``step_s`` [s] integration step (default 2e-5), ``sample_rate_hz`` [Hz] output rate
-        (default 5000),
+        (default 10000, anti-aliased; 1 / (n step_s) for a whole n),
       - ``irregularity = {"class": 1..6 or 0 for a smooth rail, "seed": int}``,
       - ``crack = {"depth_mm": [mm], "angle_deg": [deg], "length_pct": [%], ...}`` (drive 1's
         pinion; depth 0 = healthy), and the tables ``vehicle``, ``traction``, ``track``,

@@ -12,13 +12,18 @@
 //!
 //! ```text
 //! dw    = 2 pi (f_s - f_p) / fs_in = 2 pi 0.1 / M            transition width (rad/sample)
-//! N - 1 = ceil((A - 7.95) / (2.285 dw)), rounded up to even  so the delay D = (N - 1) / 2 is whole
+//! N - 1 = M ceil((A - 7.95) / (2.285 2 pi 0.1)) = 44 M        (Kaiser's order (A - 7.95) / (2.285 dw)
+//!                                                              rounded up per output sample)
 //! beta  = 0.1102 (A - 8.7)                                   (A > 50 dB)
 //! w[n]  = I0(beta sqrt(1 - ((n - D) / D)^2)) / I0(beta)      n = 0..N-1
 //! h[n]  = w[n] 2 f_c sinc(2 f_c (n - D)),  f_c = (f_p + f_s) / (2 fs_in) = 0.45 / M
 //! ```
 //!
-//! normalised to `sum h = 1` (unit gain at 0 Hz). The filter is symmetric, so its delay is exactly
+//! normalised to `sum h = 1` (unit gain at 0 Hz). The window spans the same 44 output sample
+//! periods for every `M`, so the taps of every step are samples of one continuous-time kernel:
+//! runs at different integration or communication steps written at the same rate pass the same
+//! filter (up to the sampling of the kernel), and their outputs compare point by point. The
+//! delay `D = 22 M` is whole. The filter is symmetric, so its delay is exactly
 //! `D` input samples at every frequency: output `k` is `y_k = sum_n h[n] x[k M + D - n]`, stamped
 //! with the time of input `k M`, on the same time grid as keeping every `M`-th sample. The design
 //! gives a stopband attenuation of at least 60 dB from `0.5 fs_out` to `fs_in / 2` and a passband
@@ -41,8 +46,8 @@ pub const STOPBAND_FRACTION: f64 = 0.5;
 pub const DESIGN_ATTENUATION_DB: f64 = 70.0;
 /// Stopband attenuation the decimator guarantees from `0.5 fs_out` up (dB), checked in the tests.
 pub const GUARANTEED_ATTENUATION_DB: f64 = 60.0;
-/// Largest decimation factor: the filter has about `43 M` taps and keeps as many rows, so
-/// `M = 1000` (a 50 Hz output at the 2e-5 s reference step) holds about 43,000 rows.
+/// Largest decimation factor: the filter has `44 M + 1` taps and keeps as many rows, so
+/// `M = 1000` (a 50 Hz output at the 2e-5 s reference step) holds 44,001 rows.
 pub const MAX_FACTOR: usize = 1000;
 
 /// Modified Bessel function of the first kind, order 0, by its power series
@@ -85,10 +90,13 @@ pub fn design_taps(factor: usize) -> Result<Vec<f64>, InputError> {
     }
     let m = factor as f64;
     let a = DESIGN_ATTENUATION_DB;
-    let dw = 2.0 * PI * (STOPBAND_FRACTION - PASSBAND_FRACTION) / m;
-    let mut order = ((a - 7.95) / (2.285 * dw)).ceil() as usize;
+    // Kaiser's order for the transition width of one output sample period, times M: the same
+    // window length in seconds for every M (module doc).
+    let per_output =
+        ((a - 7.95) / (2.285 * 2.0 * PI * (STOPBAND_FRACTION - PASSBAND_FRACTION))).ceil() as usize;
+    let mut order = per_output * factor;
     if order % 2 == 1 {
-        order += 1;
+        order += factor;
     }
     let delay = order / 2;
     let beta = 0.1102 * (a - 8.7);
@@ -408,7 +416,7 @@ mod tests {
             times.push(t);
             Ok(())
         };
-        // Shorter than the filter (175 taps at M = 4): reflections on both ends.
+        // Shorter than the filter (177 taps at M = 4): reflections on both ends.
         for i in 0..10 {
             d.push(i as f64 * 0.5, &[1.0, i as f64], &mut emit).unwrap();
         }
