@@ -130,6 +130,9 @@ pub fn magnitude(taps: &[f64], f_cycles_per_sample: f64) -> f64 {
     re.hypot(im)
 }
 
+/// Where a [`Decimator`] hands each output row: `emit(t_s, row)`; an error stops the stream.
+pub type Emit<'a, E> = dyn FnMut(f64, &[f64]) -> Result<(), E> + 'a;
+
 /// Streaming decimator of rows of `width` channels (module doc). Push the rows of a uniformly
 /// sampled record in time order with [`Decimator::push`], then call [`Decimator::finish`] once;
 /// both hand every output row to `emit` as soon as it is complete (output `k` waits for `D` rows
@@ -188,12 +191,7 @@ impl Decimator {
 
     /// Takes input row `row` (its `width` channels) at time `t_s`; emits the output rows it
     /// completes. An error of `emit` stops and is returned.
-    pub fn push<E>(
-        &mut self,
-        t_s: f64,
-        row: &[f64],
-        emit: &mut dyn FnMut(f64, &[f64]) -> Result<(), E>,
-    ) -> Result<(), E> {
+    pub fn push<E>(&mut self, t_s: f64, row: &[f64], emit: &mut Emit<'_, E>) -> Result<(), E> {
         debug_assert_eq!(row.len(), self.width);
         if self.factor == 1 {
             self.count += 1;
@@ -218,10 +216,7 @@ impl Decimator {
 
     /// Emits the output rows still waiting for rows after the end (the record continued by
     /// point reflection about its last row). Call once, after the last [`Decimator::push`].
-    pub fn finish<E>(
-        &mut self,
-        emit: &mut dyn FnMut(f64, &[f64]) -> Result<(), E>,
-    ) -> Result<(), E> {
+    pub fn finish<E>(&mut self, emit: &mut Emit<'_, E>) -> Result<(), E> {
         if self.factor == 1 || self.count == 0 {
             return Ok(());
         }
@@ -234,12 +229,7 @@ impl Decimator {
 
     /// Computes and emits output `next_out`; `last` is the newest input row, the end of the
     /// record when `at_end`.
-    fn emit_next<E>(
-        &mut self,
-        last: u64,
-        at_end: bool,
-        emit: &mut dyn FnMut(f64, &[f64]) -> Result<(), E>,
-    ) -> Result<(), E> {
+    fn emit_next<E>(&mut self, last: u64, at_end: bool, emit: &mut Emit<'_, E>) -> Result<(), E> {
         let n = self.taps.len() as u64;
         let (m, d) = (self.factor as u64, self.delay() as i64);
         let centre = (self.next_out * m) as i64;
