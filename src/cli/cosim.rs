@@ -57,8 +57,12 @@ pub struct Args {
     /// Crack depth on drive 1's pinion (mm), overriding the package's parameter set.
     #[arg(long, allow_hyphen_values = true)]
     crack_depth: Option<f64>,
-    /// Output sample rate (Hz) of responses.csv. Default: 5000 Hz for the locomotive, else every
-    /// communication point.
+    /// Output sample rate (Hz) of responses.csv. For the locomotive system the outputs at every
+    /// communication point are low-pass filtered (FIR, >= 60 dB above rate / 2, flat to 0.4 x
+    /// rate) and decimated; 1 / (rate x step) must be a whole number (else refused, naming the
+    /// nearest rates). Default for the locomotive: 10 kHz, which keeps the mesh and its harmonics
+    /// up to the fourth at 100 km/h (a warning says when a rate cannot keep the third with its
+    /// sidebands); for another system: every communication point.
     #[arg(long)]
     sample_rate: Option<f64>,
     /// Channels written to responses.csv for the locomotive system, comma separated: names,
@@ -444,7 +448,18 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         return run_general(&args, algorithm, &system.path, with_locomotive, &interrupt);
     }
     let stop_s = args.stop.unwrap_or(1.0);
-    let sample_rate = args.sample_rate.unwrap_or(5000.0);
+    let sample_rate = args
+        .sample_rate
+        .unwrap_or(locogear::simulate::scenario::DEFAULT_SAMPLE_RATE_HZ);
+    let rated = locogear::simulate::Scenario {
+        step_s: args.step.unwrap_or(LOCOMOTIVE_STEP_S),
+        sample_rate_hz: sample_rate,
+        duration_s: stop_s,
+        ..locogear::simulate::Scenario::default()
+    };
+    if let Some(warning) = rated.output_rate_warning() {
+        eprintln!("warning: {warning}");
+    }
     let options = CosimOptions {
         ssp: system.path.clone(),
         step_s: args.step.unwrap_or(LOCOMOTIVE_STEP_S),
