@@ -8,7 +8,7 @@ use std::time::Instant;
 
 use serde::Serialize;
 
-use super::general::{self, Column, master_err, open_system};
+use super::general::{Column, master_err, open_system};
 use super::locomotive_ssp::{LOCOMOTIVE, drive_name};
 use crate::InputError;
 use crate::fmus::gear_transmission as gt;

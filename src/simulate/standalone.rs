@@ -529,11 +529,12 @@ pub fn run_locomotive_into<T: TrackModel, K: MeshStiffness>(
         sink,
     };
     let mut row = Vec::with_capacity(width);
-    let mut record = |t: f64, loco: &MonolithicLocomotive<T, K>, z: &Zhai| -> Result<(), SimError> {
-        sample_row(loco, z.u(), z.v(), z.a(), start_position_m, &mut row);
-        output.push(t, &row)?;
-        Ok(())
-    };
+    let mut record =
+        |t: f64, loco: &MonolithicLocomotive<T, K>, z: &Zhai| -> Result<(), SimError> {
+            sample_row(loco, z.u(), z.v(), z.a(), start_position_m, &mut row);
+            output.push(t, &row)?;
+            Ok(())
+        };
     record(0.0, loco, &z)?;
     let report_every = (steps / 200).max(1);
     let wall = Instant::now();
