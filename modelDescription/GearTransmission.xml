@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GearTransmission" guid="{9bc19c60-775d-c148-7e4b-b8889e7aade4}" description="One locomotive traction drive unit: rotor and pinion meshing with the axle gear, cracked-tooth TVMS, backlash and mesh damping" version="0.1.0" license="MIT" generationTool="locogear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="GearTransmission" guid="{ce981e66-1c29-2c60-cde2-7a821c1805fc}" description="One locomotive traction drive unit: rotor and pinion meshing with the axle gear, cracked-tooth TVMS, backlash and mesh damping" version="0.1.0" license="MIT" generationTool="locogear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="GearTransmission" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="8" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -191,28 +191,28 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="12" dependencies="2 3 4 5 6 7 8 9 10 11"/>
-      <Unknown index="13" dependencies="2 3 4 5 6 7 8 9 10 11"/>
-      <Unknown index="14" dependencies="2 3 4 5 6 7 8 9 10 11"/>
-      <Unknown index="15" dependencies="2 3 4 5 6 7 8 9 10 11"/>
-      <Unknown index="16" dependencies="2 3 4 5 6 7 8 9 10 11"/>
-      <Unknown index="17" dependencies="2 3 4 5 6 7 8 9 10 11"/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies="2 3 4 5 6 7 8 9 10 11"/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
+      <Unknown index="12" dependencies="2 3 4 5 6 7 8 9 10 11" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="13" dependencies="2 3 4 5 6 7 8 9 10 11" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="14" dependencies="2 3 4 5 6 7 8 9 10 11" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="15" dependencies="2 3 4 5 6 7 8 9 10 11" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="16" dependencies="2 3 4 5 6 7 8 9 10 11" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="17" dependencies="2 3 4 5 6 7 8 9 10 11" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="18" dependencies="" dependenciesKind=""/>
+      <Unknown index="19" dependencies="2 4 5 8 9" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="20" dependencies="" dependenciesKind=""/>
+      <Unknown index="21" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
+      <Unknown index="12" dependencies="1 2 4 5 6 7 8 9 10 11 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="13" dependencies="1 2 4 5 6 7 8 9 10 11 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="14" dependencies="1 2 4 5 6 7 8 9 10 11 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="15" dependencies="1 2 4 5 6 7 8 9 10 11 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="16" dependencies="1 2 4 5 6 7 8 9 10 11 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="17" dependencies="1 2 4 5 6 7 8 9 10 11 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="18" dependencies="1 2 4 5 8 9 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 43 44 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="19" dependencies="1 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 43 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="20" dependencies="1 2 4 5 8 9 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 43 44 45 46" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="21" dependencies="3 22 23 33 34" dependenciesKind="dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LocomotiveTrack" guid="{51aaa1f5-50a5-5c20-022d-352dc464ce44}" description="Bo-Bo locomotive on Zhai's ballasted track with rail irregularity; the four traction drives are external (drive[k] connectors)" version="0.1.0" license="MIT" generationTool="locogear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LocomotiveTrack" guid="{357a0590-24eb-d681-6967-f7cba144be25}" description="Bo-Bo locomotive on Zhai's ballasted track with rail irregularity; the four traction drives are external (drive[k] connectors)" version="0.1.0" license="MIT" generationTool="locogear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LocomotiveTrack" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -113,16 +113,16 @@
     <ScalarVariable name="drive[1].pinion_center_vz" valueReference="120" description="Pinion centre velocity z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset[1].acc_z" valueReference="130" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].acc_z" valueReference="130" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset[1].acc_x" valueReference="131" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].acc_x" valueReference="131" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="motor[1].acc_z" valueReference="132" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="motor[1].acc_z" valueReference="132" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="motor[1].acc_x" valueReference="133" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="motor[1].acc_x" valueReference="133" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="wheel_rail[1].normal_force" valueReference="134" description="Wheel-rail force on the wheelset (both wheels)" causality="output" variability="continuous" initial="calculated">
@@ -179,16 +179,16 @@
     <ScalarVariable name="drive[2].pinion_center_vz" valueReference="220" description="Pinion centre velocity z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset[2].acc_z" valueReference="230" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].acc_z" valueReference="230" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset[2].acc_x" valueReference="231" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].acc_x" valueReference="231" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="motor[2].acc_z" valueReference="232" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="motor[2].acc_z" valueReference="232" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="motor[2].acc_x" valueReference="233" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="motor[2].acc_x" valueReference="233" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="wheel_rail[2].normal_force" valueReference="234" description="Wheel-rail force on the wheelset (both wheels)" causality="output" variability="continuous" initial="calculated">
@@ -245,16 +245,16 @@
     <ScalarVariable name="drive[3].pinion_center_vz" valueReference="320" description="Pinion centre velocity z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset[3].acc_z" valueReference="330" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].acc_z" valueReference="330" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset[3].acc_x" valueReference="331" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].acc_x" valueReference="331" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="motor[3].acc_z" valueReference="332" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="motor[3].acc_z" valueReference="332" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="motor[3].acc_x" valueReference="333" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="motor[3].acc_x" valueReference="333" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="wheel_rail[3].normal_force" valueReference="334" description="Wheel-rail force on the wheelset (both wheels)" causality="output" variability="continuous" initial="calculated">
@@ -311,16 +311,16 @@
     <ScalarVariable name="drive[4].pinion_center_vz" valueReference="420" description="Pinion centre velocity z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset[4].acc_z" valueReference="430" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].acc_z" valueReference="430" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset[4].acc_x" valueReference="431" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].acc_x" valueReference="431" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="motor[4].acc_z" valueReference="432" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="motor[4].acc_z" valueReference="432" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="motor[4].acc_x" valueReference="433" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="motor[4].acc_x" valueReference="433" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="wheel_rail[4].normal_force" valueReference="434" description="Wheel-rail force on the wheelset (both wheels)" causality="output" variability="continuous" initial="calculated">
@@ -329,25 +329,25 @@
     <ScalarVariable name="wheel_rail[4].creep_force" valueReference="435" description="Wheel-rail force on the wheelset (both wheels)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="carbody.acc_z" valueReference="1000" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carbody.acc_z" valueReference="1000" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="carbody.acc_x" valueReference="1001" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carbody.acc_x" valueReference="1001" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="carbody.acc_pitch" valueReference="1002" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carbody.acc_pitch" valueReference="1002" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="bogie[1].acc_z" valueReference="1010" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bogie[1].acc_z" valueReference="1010" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="bogie[1].acc_pitch" valueReference="1011" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bogie[1].acc_pitch" valueReference="1011" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="bogie[2].acc_z" valueReference="1020" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bogie[2].acc_z" valueReference="1020" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="bogie[2].acc_pitch" valueReference="1021" description="Acceleration (last internal evaluation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bogie[2].acc_pitch" valueReference="1021" description="Acceleration (at the current state and inputs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
     <ScalarVariable name="vehicle.speed" valueReference="1030" description="Car body speed" causality="output" variability="continuous" initial="calculated">
@@ -362,162 +362,162 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies=""/>
-      <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
+      <Unknown index="15" dependencies="" dependenciesKind=""/>
+      <Unknown index="16" dependencies="" dependenciesKind=""/>
+      <Unknown index="17" dependencies="" dependenciesKind=""/>
+      <Unknown index="18" dependencies="" dependenciesKind=""/>
+      <Unknown index="19" dependencies="" dependenciesKind=""/>
+      <Unknown index="20" dependencies="" dependenciesKind=""/>
+      <Unknown index="21" dependencies="" dependenciesKind=""/>
+      <Unknown index="22" dependencies="" dependenciesKind=""/>
+      <Unknown index="23" dependencies="" dependenciesKind=""/>
+      <Unknown index="24" dependencies="" dependenciesKind=""/>
+      <Unknown index="25" dependencies="" dependenciesKind=""/>
+      <Unknown index="26" dependencies="11" dependenciesKind="dependent"/>
+      <Unknown index="27" dependencies="10" dependenciesKind="dependent"/>
+      <Unknown index="28" dependencies="14" dependenciesKind="dependent"/>
+      <Unknown index="29" dependencies="13" dependenciesKind="dependent"/>
+      <Unknown index="30" dependencies="" dependenciesKind=""/>
+      <Unknown index="31" dependencies="" dependenciesKind=""/>
+      <Unknown index="37" dependencies="" dependenciesKind=""/>
+      <Unknown index="38" dependencies="" dependenciesKind=""/>
+      <Unknown index="39" dependencies="" dependenciesKind=""/>
+      <Unknown index="40" dependencies="" dependenciesKind=""/>
+      <Unknown index="41" dependencies="" dependenciesKind=""/>
+      <Unknown index="42" dependencies="" dependenciesKind=""/>
+      <Unknown index="43" dependencies="" dependenciesKind=""/>
+      <Unknown index="44" dependencies="" dependenciesKind=""/>
+      <Unknown index="45" dependencies="" dependenciesKind=""/>
+      <Unknown index="46" dependencies="" dependenciesKind=""/>
+      <Unknown index="47" dependencies="" dependenciesKind=""/>
+      <Unknown index="48" dependencies="33" dependenciesKind="dependent"/>
+      <Unknown index="49" dependencies="32" dependenciesKind="dependent"/>
+      <Unknown index="50" dependencies="36" dependenciesKind="dependent"/>
+      <Unknown index="51" dependencies="35" dependenciesKind="dependent"/>
+      <Unknown index="52" dependencies="" dependenciesKind=""/>
+      <Unknown index="53" dependencies="" dependenciesKind=""/>
+      <Unknown index="59" dependencies="" dependenciesKind=""/>
+      <Unknown index="60" dependencies="" dependenciesKind=""/>
+      <Unknown index="61" dependencies="" dependenciesKind=""/>
+      <Unknown index="62" dependencies="" dependenciesKind=""/>
+      <Unknown index="63" dependencies="" dependenciesKind=""/>
+      <Unknown index="64" dependencies="" dependenciesKind=""/>
+      <Unknown index="65" dependencies="" dependenciesKind=""/>
+      <Unknown index="66" dependencies="" dependenciesKind=""/>
+      <Unknown index="67" dependencies="" dependenciesKind=""/>
+      <Unknown index="68" dependencies="" dependenciesKind=""/>
+      <Unknown index="69" dependencies="" dependenciesKind=""/>
+      <Unknown index="70" dependencies="55" dependenciesKind="dependent"/>
+      <Unknown index="71" dependencies="54" dependenciesKind="dependent"/>
+      <Unknown index="72" dependencies="58" dependenciesKind="dependent"/>
+      <Unknown index="73" dependencies="57" dependenciesKind="dependent"/>
+      <Unknown index="74" dependencies="" dependenciesKind=""/>
+      <Unknown index="75" dependencies="" dependenciesKind=""/>
+      <Unknown index="81" dependencies="" dependenciesKind=""/>
+      <Unknown index="82" dependencies="" dependenciesKind=""/>
+      <Unknown index="83" dependencies="" dependenciesKind=""/>
+      <Unknown index="84" dependencies="" dependenciesKind=""/>
+      <Unknown index="85" dependencies="" dependenciesKind=""/>
+      <Unknown index="86" dependencies="" dependenciesKind=""/>
+      <Unknown index="87" dependencies="" dependenciesKind=""/>
+      <Unknown index="88" dependencies="" dependenciesKind=""/>
+      <Unknown index="89" dependencies="" dependenciesKind=""/>
+      <Unknown index="90" dependencies="" dependenciesKind=""/>
+      <Unknown index="91" dependencies="" dependenciesKind=""/>
+      <Unknown index="92" dependencies="77" dependenciesKind="dependent"/>
+      <Unknown index="93" dependencies="76" dependenciesKind="dependent"/>
+      <Unknown index="94" dependencies="80" dependenciesKind="dependent"/>
+      <Unknown index="95" dependencies="79" dependenciesKind="dependent"/>
+      <Unknown index="96" dependencies="" dependenciesKind=""/>
+      <Unknown index="97" dependencies="" dependenciesKind=""/>
+      <Unknown index="98" dependencies="" dependenciesKind=""/>
+      <Unknown index="99" dependencies="" dependenciesKind=""/>
+      <Unknown index="100" dependencies="" dependenciesKind=""/>
+      <Unknown index="101" dependencies="" dependenciesKind=""/>
+      <Unknown index="102" dependencies="" dependenciesKind=""/>
+      <Unknown index="103" dependencies="" dependenciesKind=""/>
+      <Unknown index="104" dependencies="" dependenciesKind=""/>
+      <Unknown index="105" dependencies="" dependenciesKind=""/>
+      <Unknown index="106" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
-      <Unknown index="91"/>
-      <Unknown index="92"/>
-      <Unknown index="93"/>
-      <Unknown index="94"/>
-      <Unknown index="95"/>
-      <Unknown index="96"/>
-      <Unknown index="97"/>
-      <Unknown index="98"/>
-      <Unknown index="99"/>
-      <Unknown index="100"/>
-      <Unknown index="101"/>
-      <Unknown index="102"/>
-      <Unknown index="103"/>
-      <Unknown index="104"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
+      <Unknown index="15" dependencies="1 2 3 4 5 6 7 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="16" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="17" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="18" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="19" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="20" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="21" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="22" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="23" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="24" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="25" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="26" dependencies="1 3 4 5 6 8 9 11" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="27" dependencies="1 3 4 5 6 8 9 10" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="28" dependencies="1 3 4 5 6 8 9 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="29" dependencies="1 3 4 5 6 8 9 13" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="30" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="31" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="38" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="39" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="40" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="41" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="42" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="46" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="48" dependencies="1 3 4 5 6 8 9 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="49" dependencies="1 3 4 5 6 8 9 32" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="50" dependencies="1 3 4 5 6 8 9 36" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="1 3 4 5 6 8 9 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="1 3 4 5 6 8 9 55" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="1 3 4 5 6 8 9 54" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="1 3 4 5 6 8 9 58" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="1 3 4 5 6 8 9 57" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="74" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="85" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="86" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="89" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="90" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="91" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="92" dependencies="1 3 4 5 6 8 9 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="93" dependencies="1 3 4 5 6 8 9 76" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="94" dependencies="1 3 4 5 6 8 9 80" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="95" dependencies="1 3 4 5 6 8 9 79" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="96" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="97" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="98" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="99" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="100" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="101" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="102" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="103" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="104" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="105" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="106" dependencies="1 3 4 5 6 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

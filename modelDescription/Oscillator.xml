@@ -71,14 +71,14 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="2" dependencies=""/>
-      <Unknown index="3" dependencies=""/>
-      <Unknown index="4" dependencies="1"/>
+      <Unknown index="2" dependencies="" dependenciesKind=""/>
+      <Unknown index="3" dependencies="" dependenciesKind=""/>
+      <Unknown index="4" dependencies="1" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="2" dependencies="8"/>
-      <Unknown index="3" dependencies="9"/>
-      <Unknown index="4" dependencies="1 5 6 7 8 9"/>
+      <Unknown index="2" dependencies="8" dependenciesKind="dependent"/>
+      <Unknown index="3" dependencies="9" dependenciesKind="dependent"/>
+      <Unknown index="4" dependencies="1 5 6 7 8 9" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

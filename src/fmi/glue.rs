@@ -389,6 +389,29 @@ fn check_ranges<M: FmuModel>(inst: &Instance<M>) -> Result<(), ModelError> {
     Ok(())
 }
 
+/// In Initialization Mode, before a getter that reads an output of `vrs`: the range check of the
+/// parameters (as at `fmi2ExitInitializationMode`), then [`FmuModel::update_initial_outputs`], so
+/// the outputs read are those the model will start from. Getters of parameters and inputs only,
+/// and every getter in the other states, build nothing.
+fn prepare_initial_outputs<M: FmuModel>(inst: &mut Instance<M>, vrs: &[u32]) -> Result<(), String> {
+    if inst.phase != Phase::InitializationMode {
+        return Ok(());
+    }
+    let reads_output = vrs.iter().any(|&r| {
+        inst.lookup
+            .find(r)
+            .is_some_and(|i| inst.vars[i].var.causality == Causality::Output)
+    });
+    if !reads_output {
+        return Ok(());
+    }
+    check_ranges(inst).map_err(model_err)?;
+    let mut sink = ModelSink(&inst.logger);
+    inst.model
+        .update_initial_outputs(&mut sink)
+        .map_err(model_err)
+}
+
 /// `fmi2ExitInitializationMode`: range check of the parameters, then the model's own checks and
 /// set-up; a failure names the parameter.
 pub unsafe fn fmi2ExitInitializationMode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
@@ -446,6 +469,7 @@ unsafe fn get<M: FmuModel, T>(
         |inst| {
             // SAFETY: `vr` and `value` point to `nvr` elements (module contract).
             let (vrs, out) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
+            prepare_initial_outputs(inst, vrs)?;
             for (&r, o) in vrs.iter().zip(out.iter_mut()) {
                 variable(inst, r, kind)?;
                 *o = read(inst, r).map_err(model_err)?;
@@ -573,6 +597,7 @@ pub unsafe fn fmi2GetString<M: FmuModel>(
         |inst| {
             // SAFETY: `vr` and `value` point to `nvr` elements (module contract).
             let (vrs, out) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
+            prepare_initial_outputs(inst, vrs)?;
             let mut strings = Vec::with_capacity(nvr);
             for &r in vrs {
                 variable(inst, r, VarType::String)?;

@@ -210,6 +210,18 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
         )))
     }
 
+    /// Initialization Mode (FMI 2.0.5 section 4.2.4 lets a master read the InitialUnknowns
+    /// there): bring the outputs up to date with the parameters and the inputs set so far, so that
+    /// every output reads what it will read right after `fmi2ExitInitializationMode` (the state
+    /// the model starts from, not 0). The layer calls it before a getter that reads an output in
+    /// Initialization Mode, after the range check of the parameters; a model that builds its state
+    /// at the end of initialisation builds it here and reuses it at
+    /// [`FmuModel::exit_initialization_mode`] unless a parameter changed since. The default does
+    /// nothing: the outputs read as the getters give them.
+    fn update_initial_outputs(&mut self, _log: &mut dyn ModelLog) -> Result<(), ModelError> {
+        Ok(())
+    }
+
     /// End of initialisation: check the parameters (an out-of-range one gives
     /// [`ModelError::Input`] naming it) and build whatever derives from them. The layer has
     /// already checked every parameter against its declared `[min, max]`.

@@ -222,6 +222,10 @@ struct UnknownXml {
     index: usize,
     #[serde(rename = "@dependencies", skip_serializing_if = "Option::is_none")]
     dependencies: Option<String>,
+    /// One kind per dependency, present exactly when `dependencies` is (all `dependent`: no
+    /// particular structure is claimed, which is true of every locogear model).
+    #[serde(rename = "@dependenciesKind", skip_serializing_if = "Option::is_none")]
+    dependencies_kind: Option<String>,
 }
 
 /// Why a modelDescription cannot be written.
@@ -331,16 +335,26 @@ fn model_structure(vars: &[ResolvedVariable]) -> ModelStructure {
             .iter()
             .enumerate()
             .filter(|(_, r)| keep(r))
-            .map(|(i, r)| UnknownXml {
-                index: i + 1,
-                dependencies: dependency_indices(
+            .map(|(i, r)| {
+                let dependencies = dependency_indices(
                     vars,
                     if initial {
                         &r.var.initial_dependencies
                     } else {
                         &r.var.output_dependencies
                     },
-                ),
+                );
+                let dependencies_kind = dependencies.as_ref().map(|d| {
+                    d.split_whitespace()
+                        .map(|_| "dependent")
+                        .collect::<Vec<_>>()
+                        .join(" ")
+                });
+                UnknownXml {
+                    index: i + 1,
+                    dependencies,
+                    dependencies_kind,
+                }
             })
             .collect();
         (!unknowns.is_empty()).then_some(Unknowns { unknowns })

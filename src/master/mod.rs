@@ -27,7 +27,7 @@ pub use model_description::{Causality, Initial, ModelDescription, ScalarVariable
 pub mod system;
 
 pub use system::{
-    Algorithm, Channel, ComponentTiming, Connection, MasterError, Recording, RunConfig, RunResult,
-    Simulation, System, Timings, VarRef,
+    Algorithm, Channel, ComponentTiming, Connection, InitializationWave, MasterError, Recording,
+    RunConfig, RunResult, Simulation, System, Timings, VarRef, initialization_waves,
 };
 pub mod ssp;

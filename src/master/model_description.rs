@@ -133,6 +133,34 @@ pub struct ScalarVariable {
     pub declared_type: Option<String>,
 }
 
+/// How a known enters an unknown (`dependenciesKind`, FMI 2.0.5 section 2.2.8).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DependencyKind {
+    /// No particular structure, `f(v)`.
+    Dependent,
+    /// Constant factor, `c v`.
+    Constant,
+    /// Factor fixed after initialisation, `p v`.
+    Fixed,
+    /// Factor that changes only when a tunable parameter changes.
+    Tunable,
+    /// Factor that changes only at events.
+    Discrete,
+}
+
+impl DependencyKind {
+    fn from_name(s: &str) -> Option<Self> {
+        Some(match s {
+            "dependent" => Self::Dependent,
+            "constant" => Self::Constant,
+            "fixed" => Self::Fixed,
+            "tunable" => Self::Tunable,
+            "discrete" => Self::Discrete,
+            _ => return None,
+        })
+    }
+}
+
 /// One `<Unknown>` of the ModelStructure: a 1-based index into ModelVariables and its dependencies.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Unknown {
@@ -140,6 +168,9 @@ pub struct Unknown {
     pub index: usize,
     /// 1-based indices it depends on; `None` = not stated (depends on all).
     pub dependencies: Option<Vec<usize>>,
+    /// The kind of each dependency, in the order of `dependencies`; `None` = not stated (all
+    /// `dependent`).
+    pub dependencies_kind: Option<Vec<DependencyKind>>,
 }
 
 /// `<ModelStructure>`.
@@ -280,6 +311,28 @@ fn parse_dependencies(
         .map(Some)
 }
 
+fn parse_dependencies_kind(
+    attrs: &Attrs,
+    element: &str,
+) -> Result<Option<Vec<DependencyKind>>, ModelDescriptionError> {
+    let Some(text) = attrs.get("dependenciesKind") else {
+        return Ok(None);
+    };
+    text.split_whitespace()
+        .map(|t| {
+            DependencyKind::from_name(t).ok_or_else(|| {
+                bad(
+                    element,
+                    "dependenciesKind",
+                    text,
+                    "expected dependent, constant, fixed, tunable or discrete",
+                )
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()
+        .map(Some)
+}
+
 /// A ScalarVariable whose attributes are read but whose type child is not yet seen.
 struct PendingVariable {
     attrs: Attrs,
@@ -375,7 +428,23 @@ impl Parser {
                         }
                     })?,
                     dependencies: parse_dependencies(&attrs, "Unknown")?,
+                    dependencies_kind: parse_dependencies_kind(&attrs, "Unknown")?,
                 };
+                let stated = unknown.dependencies.as_ref().map(Vec::len);
+                if let Some(kinds) = &unknown.dependencies_kind
+                    && stated != Some(kinds.len())
+                {
+                    return Err(bad(
+                        "Unknown",
+                        "dependenciesKind",
+                        attrs.get("dependenciesKind").map_or("", |s| s.as_str()),
+                        &format!(
+                            "must have one entry per dependency ({})",
+                            stated
+                                .map_or("no dependencies attribute".to_string(), |n| n.to_string())
+                        ),
+                    ));
+                }
                 match self.parent() {
                     "Outputs" => self.structure.outputs.push(unknown),
                     "Derivatives" => self.structure.derivatives.push(unknown),
@@ -588,7 +657,7 @@ mod tests {
     <ScalarVariable name="y" valueReference="5" causality="output" initial="calculated"><Real/></ScalarVariable>
     <ScalarVariable name="s" valueReference="6" causality="parameter" variability="fixed"><String start="a&amp;b"/></ScalarVariable>
   </ModelVariables>
-  <ModelStructure><Outputs><Unknown index="3" dependencies="1"/></Outputs>
+  <ModelStructure><Outputs><Unknown index="3" dependencies="1" dependenciesKind="constant"/></Outputs>
     <InitialUnknowns><Unknown index="3"/></InitialUnknowns></ModelStructure>
 </fmiModelDescription>"#;
 
@@ -618,6 +687,36 @@ mod tests {
         assert_eq!(md.variable("y").unwrap().initial, Some(Initial::Calculated));
         assert_eq!(md.model_structure.outputs[0].dependencies, Some(vec![1]));
         assert_eq!(md.model_structure.initial_unknowns[0].dependencies, None);
+        assert_eq!(
+            md.model_structure.outputs[0].dependencies_kind,
+            Some(vec![DependencyKind::Constant])
+        );
+        assert_eq!(
+            md.model_structure.initial_unknowns[0].dependencies_kind,
+            None
+        );
+    }
+
+    #[test]
+    fn dependencies_kind_needs_one_known_kind_per_dependency() {
+        for (attrs, needle) in [
+            (
+                r#"dependencies="1" dependenciesKind="constant constant""#,
+                "one entry per dependency",
+            ),
+            (
+                r#"dependenciesKind="constant""#,
+                "no dependencies attribute",
+            ),
+            (
+                r#"dependencies="1" dependenciesKind="linear""#,
+                "expected dependent",
+            ),
+        ] {
+            let xml = XML.replace(r#"dependencies="1" dependenciesKind="constant""#, attrs);
+            let e = ModelDescription::parse(&xml).unwrap_err().to_string();
+            assert!(e.contains(needle), "{attrs}: {e}");
+        }
     }
 
     #[test]

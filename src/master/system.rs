@@ -34,8 +34,16 @@
 //!   velocities and accelerations to the drives).
 //!
 //! Initialisation: instantiate, fmi2SetupExperiment, start values, fmi2EnterInitializationMode,
-//! then as many passes of "read connected outputs, set connected inputs" as there are components
-//! (enough to resolve any acyclic chain of initial dependencies), fmi2ExitInitializationMode.
+//! then one exchange in dependency order ([`initialization_waves`]): a connected output is read
+//! once every input it depends on at initialisation (ModelStructure/InitialUnknowns, on inputs; an
+//! omitted list means all of them) has been set, and the inputs it feeds are set right after. For
+//! the locomotive system that is two waves: LocomotiveTrack's connector outputs (they depend on
+//! parameters only) to the drives' inputs, then the drives' mesh loads to LocomotiveTrack. Only
+//! connections caught in a declared loop fall back to as many passes of "read connected outputs,
+//! set connected inputs" as there are components. Then fmi2ExitInitializationMode and one read of
+//! every output (the recording at the start time, and the values the first step sets): FMUs that
+//! report in Initialization Mode the outputs they start from (as locogear's do) need no exchange
+//! after it.
 
 use std::time::Instant;
 
@@ -383,6 +391,14 @@ impl System {
         self.components.iter().map(|(n, _)| n.as_str()).collect()
     }
 
+    /// The FMU of component `name`, if there is one.
+    pub fn fmu(&self, name: &str) -> Option<&Fmu> {
+        self.components
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, f)| f)
+    }
+
     /// The connections.
     pub fn connections(&self) -> &[Connection] {
         &self.connections
@@ -545,27 +561,16 @@ impl System {
         if config.algorithm == Algorithm::Interpolated {
             sim.interpolation = Interpolation::new(self, &sim.plan)?;
         }
-        for _ in 0..sim.instances.len() {
-            for index in 0..sim.instances.len() {
+        for wave in initialization_waves(self) {
+            for &index in &wave.read {
                 sim.read_outputs(index, true).map_err(MasterError::from)?;
             }
-            for index in 0..sim.instances.len() {
+            for &index in &wave.write {
                 sim.write_inputs(index).map_err(MasterError::from)?;
             }
         }
         for instance in &mut sim.instances {
             instance.exit_initialization_mode()?;
-        }
-        // Outputs computed at the end of initialisation (a component may build its state only
-        // then) reach the inputs of the others before the first step: one more exchange pass per
-        // component, as in initialization mode.
-        for _ in 0..sim.instances.len() {
-            for index in 0..sim.instances.len() {
-                sim.read_outputs(index, true).map_err(MasterError::from)?;
-            }
-            for index in 0..sim.instances.len() {
-                sim.write_inputs(index).map_err(MasterError::from)?;
-            }
         }
         for index in 0..sim.instances.len() {
             sim.read_outputs(index, true).map_err(MasterError::from)?;
@@ -594,6 +599,100 @@ impl System {
         while sim.step()? {}
         sim.finish()
     }
+}
+
+/// One step of the initial exchange: the components whose connected outputs are read, then those
+/// whose connected inputs are set.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct InitializationWave {
+    /// Components read (indices in the order of [`System::add_component`]).
+    pub read: Vec<usize>,
+    /// Components whose connected inputs are set afterwards.
+    pub write: Vec<usize>,
+}
+
+/// The initial exchange of `system` in dependency order (see the module docs). Each connection's
+/// source output is read in the first wave in which every input of its component that it depends
+/// on at initialisation (ModelStructure/InitialUnknowns, else Outputs, on inputs only: parameters
+/// are set before initialisation; an omitted list means every input) is connected and already
+/// set, or not connected. Connections that never become ready (a declared algebraic loop) are
+/// exchanged in as many full passes as there are components, as a fixed-point iteration.
+pub fn initialization_waves(system: &System) -> Vec<InitializationWave> {
+    let count = system.components.len();
+    let index = |name: &str| {
+        system
+            .components
+            .iter()
+            .position(|(n, _)| n == name)
+            .unwrap_or(0)
+    };
+    // Per component: its inputs that a connection sets (by name), not yet set.
+    let mut unset: Vec<Vec<&str>> = vec![Vec::new(); count];
+    for c in &system.connections {
+        unset[index(&c.to.component)].push(&c.to.variable);
+    }
+    // The inputs (names) a connected output depends on at initialisation; None: all inputs.
+    let depends = |component: usize, output: &str| -> Option<Vec<String>> {
+        let md = system.components[component].1.model_description();
+        let i = md.variables.iter().position(|v| v.name == output)? + 1;
+        let structure = &md.model_structure;
+        let unknown = structure
+            .initial_unknowns
+            .iter()
+            .chain(&structure.outputs)
+            .find(|u| u.index == i)?;
+        let deps = unknown.dependencies.as_ref()?;
+        Some(
+            deps.iter()
+                .filter_map(|&d| md.variables.get(d.wrapping_sub(1)))
+                .filter(|v| v.causality == Causality::Input)
+                .map(|v| v.name.clone())
+                .collect(),
+        )
+    };
+    let mut pending: Vec<&Connection> = system.connections.iter().collect();
+    let mut waves = Vec::new();
+    while !pending.is_empty() {
+        let ready = |c: &Connection| {
+            let from = index(&c.from.component);
+            match depends(from, &c.from.variable) {
+                Some(deps) => deps.iter().all(|d| !unset[from].contains(&d.as_str())),
+                None => unset[from].is_empty(),
+            }
+        };
+        let (now, later): (Vec<&Connection>, Vec<&Connection>) =
+            pending.into_iter().partition(|c| ready(c));
+        if now.is_empty() {
+            // A loop of initial dependencies: iterate over everything still pending.
+            let all: Vec<usize> = (0..count).collect();
+            for _ in 0..count {
+                waves.push(InitializationWave {
+                    read: all.clone(),
+                    write: all.clone(),
+                });
+            }
+            break;
+        }
+        let mut wave = InitializationWave {
+            read: Vec::new(),
+            write: Vec::new(),
+        };
+        for c in &now {
+            let (from, to) = (index(&c.from.component), index(&c.to.component));
+            if !wave.read.contains(&from) {
+                wave.read.push(from);
+            }
+            if !wave.write.contains(&to) {
+                wave.write.push(to);
+            }
+            unset[to].retain(|v| *v != c.to.variable);
+        }
+        wave.read.sort_unstable();
+        wave.write.sort_unstable();
+        waves.push(wave);
+        pending = later;
+    }
+    waves
 }
 
 /// Where a value lives: component index and slot in that component's buffer of its type.

@@ -71,10 +71,9 @@ def replay_run(built, tmp_path_factory):
 def replay(io, step, component, fmu_name, first_row=1):
     """Max relative error per output of the fmpy replay against the master, from row `first_row`.
 
-    Row 0 (outputs right after initialisation) is compared separately: the master exchanges in
-    Initialization Mode, where LocomotiveTrack still reports zeros, so the drives leave
-    initialisation with zero inputs, which fmpy's replay (inputs at t_0 applied before
-    fmi2ExitInitializationMode) cannot reproduce."""
+    Row 0 (outputs right after initialisation) is compared separately: the master sets every
+    connected input in Initialization Mode, from the outputs the FMUs report there, and fmpy's
+    replay applies the inputs at t_0 before fmi2ExitInitializationMode."""
     inputs = read_csv(io / f"{component}.inputs.csv")
     outputs = read_csv(io / f"{component}.outputs.csv")
     start = json.loads((io / f"{component}.start.json").read_text())
@@ -196,6 +195,91 @@ def test_fmpy_simulate_ssp_agrees_with_the_jacobi_master(built, tmp_path):
         e = np.sqrt(np.mean((a - b) ** 2)) / rms_b
         print(f"{name}: RMS fmpy {rms_a:.6g}, locogear {rms_b:.6g}, RMS difference {rel:.3e}, e {e:.3e}")
         # The RMS values agree to about 2e-5; point by point the two differ by e of about 1.8 %
-        # (measured; cause not yet found: an open item of issues 12 and 17), so only the RMS is
-        # asserted here, as before.
+        # because simulate_ssp starts every connection at 0 and exchanges nothing in
+        # Initialization Mode (docs/cosimulation.md; the next test shows that this start is the
+        # whole difference), so only the RMS is asserted here.
         assert rel < 0.05, f"{name}: fmpy and locogear RMS differ by {rel:.3%}"
+
+
+def fmpy_jacobi_with_initial_exchange(ssp, stop, step, parameters):
+    """fmpy's simulate_ssp loop (FMU2Slave, per-connector setReal/getReal, every component steps,
+    then the connections are copied: Jacobi with zero-order hold), with one difference: the
+    connections are exchanged in Initialization Mode, in dependency order (LocomotiveTrack's
+    outputs to the drives, then the drives' outputs to LocomotiveTrack), from the outputs both
+    FMUs report there (issue 11)."""
+    import fmpy.ssp.simulation as S
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+    from fmpy.ssp.ssd import find_components, find_connectors, get_connections
+
+    ssd = read_ssd(str(ssp))
+    S.add_path(ssd.system)
+    components = find_components(ssd.system)
+    connectors = find_connectors(ssd.system)
+    connections = get_connections(ssd.system)
+    unzipped = extract(str(ssp))
+    for c in connectors:
+        c.value = 0.0
+    for comp in components:
+        path = Path(unzipped) / comp.source
+        comp.unzipdir = extract(str(path))
+        md = read_model_description(str(path), validate=False)
+        comp.variables = {v.name: v for v in md.modelVariables}
+        comp.fmu = FMU2Slave(guid=md.guid, unzipDirectory=comp.unzipdir,
+                             modelIdentifier=md.coSimulation.modelIdentifier, instanceName=comp.name)
+        comp.fmu.instantiate()
+        comp.fmu.setupExperiment(startTime=0.0)
+        S.set_parameters(comp, parameters)
+        comp.fmu.enterInitializationMode()
+
+    def exchange(comp):
+        for con in comp.connectors:
+            if con.kind == "input":
+                S.set_value(comp, con.name, con.value)
+        for con in comp.connectors:
+            if con.kind == "output":
+                con.value = S.get_value(comp, con.name)
+        for a, b in connections:
+            b.value = a.value
+
+    order = sorted(components, key=lambda c: c.name != "LocomotiveTrack")
+    for comp in order + order:
+        exchange(comp)
+    for comp in components:
+        comp.fmu.exitInitializationMode()
+    rows, time = [], 0.0
+    while time < stop - step / 2:
+        for comp in components:
+            S.do_step(comp, time, step)
+        for a, b in connections:
+            b.value = a.value
+        rows.append([time] + [c.value for c in connectors])
+        time += step
+    for comp in components:
+        S.free_fmu(comp)
+    shutil.rmtree(unzipped, ignore_errors=True)
+    data = np.array(rows)
+    return data[:, 0], {c.path: data[:, 1 + i] for i, c in enumerate(connectors)}
+
+
+def test_fmpy_jacobi_with_an_initial_exchange_is_the_jacobi_master(built, tmp_path):
+    # 50 ms at the internal step (2500 steps): where simulate_ssp differs most (e about 12 % in
+    # the first 10 ms), an initial exchange must leave only rounding (issues 12 and 17: 1e-5).
+    stop, step = 0.05, 2e-5
+    run_master(tmp_path / "master", stop, step)
+    master = read_csv(tmp_path / "master" / "responses.csv")
+    observed = ssp_with_observed_outputs(tmp_path, MAIN)
+    time, values = fmpy_jacobi_with_initial_exchange(observed, stop, step, parameter_set(observed))
+    keys_fmpy = np.round((time + step) / step).astype(np.int64)
+    keys_master = np.round(master["time"] / step).astype(np.int64)
+    common, i_fmpy, i_master = np.intersect1d(keys_fmpy, keys_master, return_indices=True)
+    assert len(common) > 0.9 * stop / step, "the two runs share too few samples"
+    for name, path in {
+        "wheelset[1].acc_z": "LocomotiveTrack.wheelset[1].acc_z",
+        "motor[1].acc_z": "LocomotiveTrack.motor[1].acc_z",
+        "drive[1].mesh_force": "drive1.mesh_force",
+    }.items():
+        a, b = values[path][i_fmpy], master[name][i_master]
+        e = np.sqrt(np.mean((a - b) ** 2)) / np.sqrt(np.mean(b**2))
+        print(f"{name}: e {e:.3e} over the first {stop} s")
+        assert e < 1e-5, f"{name}: e = {e:.3e}"

@@ -32,8 +32,11 @@
 //! starts its connections at zero, as fmpy's `simulate_ssp` does) thus gets the trajectory of a
 //! master that set them before, without a backlash impact. Steps whose inputs are all exactly zero
 //! (no master connected yet) leave the drive idle and unloaded; it is seated at the first step with
-//! non-zero inputs. Until then the outputs report this seated state for the current inputs; in
-//! initialization mode (before the TVMS table exists) they read 0.
+//! non-zero inputs. Until then the outputs report this seated state for the current inputs, and so
+//! they do in Initialization Mode: the first output read there builds the TVMS table and the drive
+//! unit from the parameters set so far ([`FmuModel::update_initial_outputs`]; a later parameter
+//! change rebuilds it), so a master that reads the outputs before fmi2ExitInitializationMode gets
+//! exactly the values it reads after it (the start of every locogear run).
 
 use serde::{Deserialize, Serialize};
 
@@ -54,6 +57,10 @@ use crate::gear::{PairGeometry, TvmsTable};
 enum Stage {
     /// Parameters may change; no table yet.
     Configuring,
+    /// Initialization Mode after a master read an output: the drive unit built from the
+    /// parameters so far (the outputs report its seated state for the current inputs). A
+    /// parameter set afterwards drops it; fmi2ExitInitializationMode keeps it.
+    Initializing(Box<DriveUnit<TvmsTable>>),
     /// Initialised: the drive unit exists, the pinion is not seated yet (first step pending).
     Ready {
         unit: Box<DriveUnit<TvmsTable>>,
@@ -90,17 +97,18 @@ impl GearTransmission {
     pub fn unit(&self) -> Option<&DriveUnit<TvmsTable>> {
         match &self.stage {
             Stage::Configuring => None,
-            Stage::Ready { unit, .. } => Some(unit),
+            Stage::Initializing(unit) | Stage::Ready { unit, .. } => Some(unit),
             Stage::Running(sim) => Some(sim.unit()),
         }
     }
 
-    /// Pinion angle (rad) and speed (rad/s) now; before the first step the seated values for the
-    /// current inputs (see the module docs); None before initialisation ends.
+    /// Pinion angle (rad) and speed (rad/s) now; before the first step (and in Initialization
+    /// Mode once the outputs were asked for) the seated values for the current inputs (see the
+    /// module docs); None before.
     pub fn pinion(&self) -> Option<(f64, f64)> {
         match &self.stage {
             Stage::Configuring => None,
-            Stage::Ready { unit, .. } => Some((
+            Stage::Initializing(unit) | Stage::Ready { unit, .. } => Some((
                 unit.static_pinion_angle(&self.current),
                 unit.ratio() * self.current.gear_speed_rad_s,
             )),
@@ -114,7 +122,7 @@ impl GearTransmission {
         Some(self.unit()?.mesh(theta, omega, &self.current))
     }
 
-    /// All ten outputs in value-reference order (zeros before initialisation ends).
+    /// All ten outputs in value-reference order (zeros while no drive unit is built).
     fn compute_outputs(&self) -> [f64; 10] {
         let (Some(unit), Some((theta, omega))) = (self.unit(), self.pinion()) else {
             return [0.0; 10];
@@ -173,6 +181,13 @@ impl GearTransmission {
             g.pressure_angle_rad,
         );
         DriveUnit::new(self.params.drive.clone(), tvms, rb1, rb2, alpha)
+    }
+
+    /// A parameter changed: a drive unit built in Initialization Mode no longer matches it.
+    fn parameter_changed(&mut self) {
+        if matches!(self.stage, Stage::Initializing(_)) {
+            self.stage = Stage::Configuring;
+        }
     }
 
     /// A library error renamed to the FMU parameter it comes from, with the FMU value and unit.
@@ -323,7 +338,11 @@ impl FmuModel for GearTransmission {
             }
             return Ok(());
         }
+        let before = parameter::get_real(&PARAMETERS, &self.params, vr);
         if parameter::set_real(&PARAMETERS, &mut self.params, vr, value) {
+            if before != parameter::get_real(&PARAMETERS, &self.params, vr) {
+                self.parameter_changed();
+            }
             Ok(())
         } else {
             Err(ModelError::UnknownReference { kind: "Real", vr })
@@ -338,7 +357,12 @@ impl FmuModel for GearTransmission {
     }
 
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError> {
+        let before = parameter::get_integer(&PARAMETERS, &self.params, vr);
         if parameter::set_integer(&PARAMETERS, &mut self.params, vr, value) {
+            if before != Some(value) {
+                self.parameter_changed();
+                self.outputs.set(None);
+            }
             Ok(())
         } else {
             Err(ModelError::UnknownReference {
@@ -348,8 +372,20 @@ impl FmuModel for GearTransmission {
         }
     }
 
+    fn update_initial_outputs(&mut self, _log: &mut dyn ModelLog) -> Result<(), ModelError> {
+        if matches!(self.stage, Stage::Configuring) {
+            let unit = self.build_unit().map_err(|e| self.fmu_error(e))?;
+            self.stage = Stage::Initializing(Box::new(unit));
+            self.outputs.set(None);
+        }
+        Ok(())
+    }
+
     fn exit_initialization_mode(&mut self, log: &mut dyn ModelLog) -> Result<(), ModelError> {
-        let unit = self.build_unit().map_err(|e| self.fmu_error(e))?;
+        let unit = match std::mem::replace(&mut self.stage, Stage::Configuring) {
+            Stage::Initializing(unit) => *unit,
+            _ => self.build_unit().map_err(|e| self.fmu_error(e))?,
+        };
         if log.enabled(LogKind::Info) {
             let k = unit.stiffness();
             let g = k.geometry();
@@ -396,7 +432,7 @@ impl FmuModel for GearTransmission {
                 };
                 return Ok(());
             }
-            Stage::Configuring => {
+            Stage::Configuring | Stage::Initializing(_) => {
                 return Err(ModelError::Failed(
                     "do_step before the end of initialisation".into(),
                 ));

@@ -170,10 +170,96 @@ pub fn inputs() -> Vec<Variable> {
         .collect()
 }
 
-/// The ten outputs with their direct dependencies (the forces and the DTE follow the gear and
-/// centre motions instantly; stiffness, angle and speed are pinion state).
+/// Inputs the seated pinion angle reads ([`crate::drive::DriveUnit::static_pinion_angle`]): the
+/// motor torque, the gear angle and the centre positions.
+const SEATING_INPUTS: [u32; 6] = [
+    VR_MOTOR_TORQUE,
+    VR_GEAR_ANGLE,
+    VR_GEAR_CENTER_X,
+    VR_GEAR_CENTER_Z,
+    VR_PINION_CENTER_X,
+    VR_PINION_CENTER_Z,
+];
+
+/// Parameters the seated pinion angle reads: the TVMS table (gear, crack, table: its mean
+/// stiffness and the base radii), the backlash and the line of centres (the line of action);
+/// not the inertias and the damping ratio (they enter the mesh force only through the mesh
+/// damping) nor the internal step (stepping only).
+fn seating_parameter(vr: u32) -> bool {
+    !matches!(
+        vr,
+        VR_ROTOR_INERTIA | VR_GEAR_SIDE_INERTIA | VR_MESH_DAMPING_RATIO | VR_INTERNAL_STEP
+    )
+}
+
+/// What each output depends on in Initialization Mode and right after it, where the pinion is
+/// seated for the current inputs (module docs of [`super::model`]): the pinion angle and the
+/// stiffness k(theta) on the seating inputs and parameters; the pinion speed
+/// `(r_b2 / r_b1) gear_speed` on the gear speed and the base-radius parameters (module, pressure
+/// angle, teeth); the DTE, which the seating makes the static deflection
+/// `delta_0 = +-b + T_m / (r_b1 k_mean)`, on the motor torque and the seating parameters but the
+/// line of centres (the gear angle and the centre offset cancel); the mesh loads
+/// `k(theta) f(delta_0) + c_m delta'` on every input but the gear speed (the seated pinion turns at
+/// the kinematic ratio, so the gear speed cancels in `delta'`) and every parameter but the internal
+/// step.
+fn initial_dependencies(output: u32) -> Vec<&'static str> {
+    let inputs = |keep: &dyn Fn(u32) -> bool| {
+        INPUT_NAMES
+            .iter()
+            .enumerate()
+            .filter(move |(i, _)| keep(*i as u32))
+            .map(|(_, n)| *n)
+            .collect::<Vec<_>>()
+    };
+    let parameters = |keep: &dyn Fn(u32) -> bool| {
+        super::parameters::PARAMETERS
+            .iter()
+            .filter(|p| keep(p.vr))
+            .map(|p| p.name)
+            .collect::<Vec<_>>()
+    };
+    let (mut deps, params) = match output {
+        VR_PINION_ANGLE | VR_MESH_STIFFNESS => (
+            inputs(&|vr| SEATING_INPUTS.contains(&vr)),
+            parameters(&seating_parameter),
+        ),
+        VR_PINION_SPEED => (
+            inputs(&|vr| vr == VR_GEAR_SPEED),
+            parameters(&|vr| {
+                matches!(
+                    vr,
+                    VR_MODULE | VR_PRESSURE_ANGLE | VR_PINION_TEETH | VR_GEAR_TEETH
+                )
+            }),
+        ),
+        VR_DTE => (
+            inputs(&|vr| vr == VR_MOTOR_TORQUE),
+            parameters(&|vr| seating_parameter(vr) && vr != VR_LINE_OF_CENTRES),
+        ),
+        _ => (
+            inputs(&|vr| vr != VR_GEAR_SPEED),
+            parameters(&|vr| vr != VR_INTERNAL_STEP),
+        ),
+    };
+    deps.extend(params);
+    deps
+}
+
+/// The ten outputs with their direct dependencies (the forces follow the gear and centre motions
+/// instantly, the DTE their positions; stiffness, angle and speed are pinion state) and their
+/// dependencies at initialisation ([`initial_dependencies`]).
 pub fn outputs() -> Vec<Variable> {
     let kinematic = &INPUT_NAMES[1..];
+    let positions: Vec<&str> = [
+        VR_GEAR_ANGLE,
+        VR_GEAR_CENTER_X,
+        VR_GEAR_CENTER_Z,
+        VR_PINION_CENTER_X,
+        VR_PINION_CENTER_Z,
+    ]
+    .iter()
+    .map(|&vr| INPUT_NAMES[vr as usize])
+    .collect();
     let described = [
         ("Force of the pinion on the gear centre, x: F n_x", true),
         ("Force of the pinion on the gear centre, z: F n_z", true),
@@ -216,7 +302,12 @@ pub fn outputs() -> Vec<Variable> {
             Variable::output(name, VR_GEAR_FORCE_X + i as u32)
                 .unit(unit)
                 .describe(text)
-                .depends_on(if feedthrough { kinematic } else { &[] })
+                .depends_on(match (feedthrough, VR_GEAR_FORCE_X + i as u32) {
+                    (true, VR_DTE) => &positions,
+                    (true, _) => kinematic,
+                    (false, _) => &[],
+                })
+                .initially_depends_on(&initial_dependencies(VR_GEAR_FORCE_X + i as u32))
         })
         .collect()
 }

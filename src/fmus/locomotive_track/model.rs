@@ -16,8 +16,15 @@
 //!   travel `V t`), exactly the [`crate::drive::DriveInputs`] that
 //!   [`crate::vehicle::Vehicle::drive_inputs`] gives the internal drive units of the monolithic
 //!   solver, so both assemblies see identical numbers (the mesh uses only their differences);
-//! - measured responses with the channel names of `locogear simulate`: accelerations of the last
-//!   internal evaluation, contact forces at the current state.
+//! - measured responses with the channel names of `locogear simulate`: accelerations at the
+//!   current state and inputs (re-evaluated when the inputs are set), contact forces at the
+//!   current state.
+//!
+//! Initialization Mode: the first output read there ([`FmuModel::update_initial_outputs`]) solves
+//! the steady running state from the parameters set so far (`Run::start`, kept for
+//! fmi2ExitInitializationMode unless a parameter changes), and the accelerations are those of the
+//! drive loads set so far, so every output reads there what it reads right after initialisation.
+//! The dependencies of the ModelStructure come from the same code: `super::variables`.
 
 use serde::{Deserialize, Serialize};
 
@@ -35,7 +42,7 @@ use crate::simulate::scenario::Model;
 use crate::simulate::system::{ExternalDrives, SimError};
 use crate::simulate::zhai_track::ZhaiTrack;
 use crate::track::Track;
-use crate::vehicle::dofs::{self, AXLES, BODY_DOFS, BOGIES, CARBODY, ROT, X, Z};
+use crate::vehicle::dofs::{self, AXLES, BODY_DOFS, CARBODY, X};
 use crate::vehicle::{DriveLoads, SpeedController, TractionCharacteristic};
 
 impl LocomotiveTrackParams {
@@ -108,6 +115,10 @@ pub struct LocomotiveTrack {
     /// Derivatives of the drive-load inputs for the next step (fmi2SetRealInputDerivatives).
     input_derivatives: InputDerivatives,
     run: Option<Run>,
+    /// `run` was built in Initialization Mode for the outputs read there
+    /// ([`FmuModel::update_initial_outputs`]): a parameter change drops it, the end of
+    /// initialisation keeps it.
+    preview: bool,
 }
 
 /// Serialised form: the parameters, inputs and integrator/controller state; the assembly is
@@ -119,6 +130,8 @@ struct Saved {
     #[serde(default = "LocomotiveTrack::no_input_derivatives")]
     input_derivatives: InputDerivatives,
     run: Option<RunState>,
+    #[serde(default)]
+    preview: bool,
 }
 
 impl From<LocomotiveTrack> for Saved {
@@ -128,6 +141,7 @@ impl From<LocomotiveTrack> for Saved {
             inputs: m.inputs,
             input_derivatives: m.input_derivatives,
             run: m.run.map(|r| r.saved),
+            preview: m.preview,
         }
     }
 }
@@ -160,6 +174,7 @@ impl TryFrom<Saved> for LocomotiveTrack {
             inputs: s.inputs,
             input_derivatives: s.input_derivatives,
             run,
+            preview: s.preview,
         })
     }
 }
@@ -441,17 +456,8 @@ impl Run {
         let z = &self.saved.zhai;
         let (u, v, a) = (z.u(), z.v(), z.a());
         let contact = self.system.core.last_contact();
-        if (VR_CARBODY..VR_CARBODY + 3).contains(&vr) {
-            return Some(a[CARBODY + [Z, X, ROT][(vr - VR_CARBODY) as usize]]);
-        }
-        for j in 0..BOGIES {
-            let base = VR_BOGIE + 10 * j as u32;
-            if vr == base {
-                return Some(a[dofs::bogie(j) + Z]);
-            }
-            if vr == base + 1 {
-                return Some(a[dofs::bogie(j) + ROT]);
-            }
+        if let Some(dof) = acceleration_dof(vr) {
+            return Some(a[dof]);
         }
         match vr {
             VR_VEHICLE_SPEED => return Some(v[CARBODY + X]),
@@ -463,8 +469,6 @@ impl Run {
             return None;
         }
         let local = vr - drive_vr(k);
-        let w = dofs::wheelset(k);
-        let m = dofs::motor(k);
         let inputs = self.drive_images(k);
         Some(match local {
             10 => self.saved.pending_torque_nm,
@@ -478,10 +482,6 @@ impl Run {
             18 => inputs.pinion_center_z_m,
             19 => inputs.pinion_center_vx_m_s,
             20 => inputs.pinion_center_vz_m_s,
-            30 => a[w + Z],
-            31 => a[w + X],
-            32 => a[m + Z],
-            33 => a[m + X],
             34 => contact.forces[k].normal_n,
             35 => contact.forces[k].creep_n,
             _ => return None,
@@ -555,6 +555,14 @@ impl LocomotiveTrack {
             run.refresh(&self.inputs)?;
         }
         Ok(())
+    }
+
+    /// A parameter changed: a state built in Initialization Mode no longer matches it.
+    fn parameter_changed(&mut self) {
+        if self.preview {
+            self.run = None;
+            self.preview = false;
+        }
     }
 
     /// After a step of `h`: the interpolated loads become the inputs, the derivatives are spent.
@@ -633,6 +641,7 @@ impl FmuModel for LocomotiveTrack {
             inputs: [DriveLoads::default(); AXLES],
             input_derivatives: Self::no_input_derivatives(),
             run: None,
+            preview: false,
         }
     }
 
@@ -658,7 +667,11 @@ impl FmuModel for LocomotiveTrack {
     }
 
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
+        let before = parameter::get_real(&PARAMETERS, &self.params, vr);
         if parameter::set_real(&PARAMETERS, &mut self.params, vr, value) {
+            if before != parameter::get_real(&PARAMETERS, &self.params, vr) {
+                self.parameter_changed();
+            }
             return Ok(());
         }
         let k = (vr / 100).checked_sub(1).map(|k| k as usize);
@@ -683,7 +696,11 @@ impl FmuModel for LocomotiveTrack {
     }
 
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError> {
+        let before = parameter::get_integer(&PARAMETERS, &self.params, vr);
         if parameter::set_integer(&PARAMETERS, &mut self.params, vr, value) {
+            if before != Some(value) {
+                self.parameter_changed();
+            }
             Ok(())
         } else {
             Err(ModelError::UnknownReference {
@@ -693,8 +710,20 @@ impl FmuModel for LocomotiveTrack {
         }
     }
 
+    fn update_initial_outputs(&mut self, _log: &mut dyn ModelLog) -> Result<(), ModelError> {
+        if self.run.is_none() {
+            self.run = Some(Run::start(&self.params).map_err(sim_failure)?);
+            self.preview = true;
+        }
+        self.refresh_after_inputs()
+    }
+
     fn exit_initialization_mode(&mut self, log: &mut dyn ModelLog) -> Result<(), ModelError> {
-        let run = Run::start(&self.params).map_err(sim_failure)?;
+        let run = match self.run.take() {
+            Some(run) if self.preview => run,
+            _ => Run::start(&self.params).map_err(sim_failure)?,
+        };
+        self.preview = false;
         if log.enabled(LogKind::Info) {
             let track = run.system.core.track().track();
             log.log(
@@ -710,7 +739,8 @@ impl FmuModel for LocomotiveTrack {
             );
         }
         self.run = Some(run);
-        Ok(())
+        // The outputs (accelerations) of the inputs set so far, as in Initialization Mode.
+        self.refresh_after_inputs()
     }
 
     fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn ModelLog) -> Result<(), ModelError> {

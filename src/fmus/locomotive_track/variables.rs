@@ -3,7 +3,8 @@
 //! responses of wheelset/motor `k` at `+30..+35`; the body responses from 1000.
 
 use crate::fmi::Variable;
-use crate::vehicle::dofs::AXLES;
+use crate::vehicle::dofs::{self, AXLES, BODY_DOFS, CARBODY, ROT, X, Z};
+use crate::vehicle::{MotorLayout, Vehicle, VehicleLoads, VehicleParams};
 
 // Parameters 1..=9 (declared in `super::parameters`).
 
@@ -97,9 +98,101 @@ pub const VR_VEHICLE_SPEED: u32 = 1030;
 /// Value reference of `vehicle.position`.
 pub const VR_VEHICLE_POSITION: u32 = 1031;
 
+/// The body DOF whose acceleration output `vr` reports (`carbody.acc_*`, `bogie[j].acc_*`,
+/// `wheelset[k].acc_*`, `motor[k].acc_*`), None for the other outputs. The model reads its
+/// accelerations through this table, and the ModelStructure is derived from it.
+pub fn acceleration_dof(vr: u32) -> Option<usize> {
+    if (VR_CARBODY..VR_CARBODY + 3).contains(&vr) {
+        return Some(CARBODY + [Z, X, ROT][(vr - VR_CARBODY) as usize]);
+    }
+    for j in 0..dofs::BOGIES {
+        let base = VR_BOGIE + 10 * j as u32;
+        if vr == base {
+            return Some(dofs::bogie(j) + Z);
+        }
+        if vr == base + 1 {
+            return Some(dofs::bogie(j) + ROT);
+        }
+    }
+    let k = (vr / 100).checked_sub(1)? as usize;
+    if k >= AXLES {
+        return None;
+    }
+    Some(match vr - drive_vr(k) {
+        30 => dofs::wheelset(k) + Z,
+        31 => dofs::wheelset(k) + X,
+        32 => dofs::motor(k) + Z,
+        33 => dofs::motor(k) + X,
+        _ => return None,
+    })
+}
+
+/// The drive-load inputs (`drive[k].<IN_NAMES[i]>`) whose value enters the acceleration of body
+/// DOF `dof` at once, taken from the vehicle's own load code: a unit load on each input through
+/// [`Vehicle::add_external_forces`] of the reference vehicle, kept where it gives DOF `dof` a
+/// non-zero generalised force. Since `q'' = M^-1 Q` with a diagonal mass matrix
+/// ([`Vehicle::accelerations`]), these are exactly the inputs the acceleration of `dof` depends
+/// on between two steps (LocomotiveTrack re-evaluates its accelerations when its inputs are set);
+/// the state outputs (positions, velocities, the contact forces, the motor torque command)
+/// depend on none.
+fn load_inputs_of_dof(vehicle: &Vehicle, dof: usize) -> Vec<String> {
+    let mut names = Vec::new();
+    for k in 0..AXLES {
+        for (i, name) in IN_NAMES.iter().enumerate() {
+            let mut loads = VehicleLoads::default();
+            let d = &mut loads.drives[k];
+            *[
+                &mut d.gear_force_x_n,
+                &mut d.gear_force_z_n,
+                &mut d.gear_torque_nm,
+                &mut d.pinion_force_x_n,
+                &mut d.pinion_force_z_n,
+            ][i] = 1.0;
+            let mut f = [0.0; BODY_DOFS];
+            vehicle.add_external_forces(&loads, &mut f);
+            if f[dof] != 0.0 {
+                names.push(format!("drive[{}].{name}", k + 1));
+            }
+        }
+    }
+    names
+}
+
+/// The parameters the initial state reads (the steady running solve of
+/// `Run::start` in [`super::model`]): every parameter for the motor torque command (the speed
+/// controller starts from the solved state with the target speed and the internal step), every
+/// parameter but the target speed and the internal step for the other outputs (the static state
+/// and its accelerations).
+fn initial_parameters(output_is_motor_torque: bool) -> Vec<String> {
+    super::parameters::PARAMETERS
+        .iter()
+        .filter(|p| output_is_motor_torque || !matches!(p.vr, VR_TARGET_SPEED | VR_STEP))
+        .map(|p| p.name.to_string())
+        .collect()
+}
+
+fn names(v: &[String]) -> Vec<&str> {
+    v.iter().map(String::as_str).collect()
+}
+
+/// Sets the ModelStructure of output `v` (see [`load_inputs_of_dof`], [`initial_parameters`]).
+fn with_dependencies(v: Variable, vehicle: &Vehicle, motor_torque: bool) -> Variable {
+    let inputs = acceleration_dof(v.vr)
+        .map(|d| load_inputs_of_dof(vehicle, d))
+        .unwrap_or_default();
+    let mut initial = inputs.clone();
+    initial.extend(initial_parameters(motor_torque));
+    v.depends_on(&names(&inputs))
+        .initially_depends_on(&names(&initial))
+}
+
 /// The variable table: the parameters, then per drive its inputs, outputs and measured
 /// responses, then the body responses.
 pub fn variables() -> Vec<Variable> {
+    // The reference vehicle, only for the structure of its load code (which input reaches which
+    // body DOF: the same for every geometry).
+    let vehicle = Vehicle::new(VehicleParams::default(), MotorLayout::default())
+        .expect("the reference vehicle is valid");
     let mut vars = super::parameters::variables();
     for k in 0..AXLES {
         let base = drive_vr(k);
@@ -118,27 +211,29 @@ pub fn variables() -> Vec<Variable> {
             );
         }
         for (i, (name, unit, text)) in OUT_NAMES.iter().enumerate() {
-            vars.push(
+            vars.push(with_dependencies(
                 Variable::output(&format!("drive[{}].{name}", k + 1), base + 10 + i as u32)
                     .unit(unit)
-                    .describe(text)
-                    .depends_on(&[]),
-            );
+                    .describe(text),
+                &vehicle,
+                i == 0,
+            ));
         }
         for (i, (name, unit)) in AXLE_NAMES.iter().enumerate() {
-            vars.push(
+            vars.push(with_dependencies(
                 Variable::output(
                     &name.replace("{k}", &(k + 1).to_string()),
                     base + 30 + i as u32,
                 )
                 .unit(unit)
                 .describe(if i < 4 {
-                    "Acceleration (last internal evaluation)"
+                    "Acceleration (at the current state and inputs)"
                 } else {
                     "Wheel-rail force on the wheelset (both wheels)"
-                })
-                .depends_on(&[]),
-            );
+                }),
+                &vehicle,
+                false,
+            ));
         }
     }
     let body = [
@@ -153,16 +248,15 @@ pub fn variables() -> Vec<Variable> {
         ("vehicle.position", "m", VR_VEHICLE_POSITION),
     ];
     for (name, unit, vr) in body {
-        vars.push(
-            Variable::output(name, vr)
-                .unit(unit)
-                .describe(match name {
-                    "vehicle.speed" => "Car body speed",
-                    "vehicle.position" => "Car body position along the track",
-                    _ => "Acceleration (last internal evaluation)",
-                })
-                .depends_on(&[]),
-        );
+        vars.push(with_dependencies(
+            Variable::output(name, vr).unit(unit).describe(match name {
+                "vehicle.speed" => "Car body speed",
+                "vehicle.position" => "Car body position along the track",
+                _ => "Acceleration (at the current state and inputs)",
+            }),
+            &vehicle,
+            false,
+        ));
     }
     vars
 }
