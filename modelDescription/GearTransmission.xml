@@ -1,9 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GearTransmission" guid="{ce981e66-1c29-2c60-cde2-7a821c1805fc}" description="One locomotive traction drive unit: rotor and pinion meshing with the axle gear, cracked-tooth TVMS, backlash and mesh damping" version="0.1.0" license="MIT" generationTool="locogear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="GearTransmission" guid="{0468e746-6070-3fd8-4cf9-d8bce1b2aee4}" description="One locomotive traction drive unit: rotor and pinion meshing with the axle gear, cracked-tooth TVMS, backlash and mesh damping" version="0.1.0" license="MIT" generationTool="locogear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="GearTransmission" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="8" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
+      <DisplayUnit name="%" factor="100.0"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -16,18 +17,21 @@
     </Unit>
     <Unit name="Pa">
       <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="GPa" factor="1e-9"/>
     </Unit>
     <Unit name="kg.m2">
       <BaseUnit kg="1" m="2"/>
     </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000.0"/>
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
@@ -36,13 +40,22 @@
       <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="CrackProfile" description="Crack depth along the face width (Chen &amp; Shao 2011)">
+      <Enumeration>
+        <Item name="uniform" value="0" description="q0 over the cracked length"/>
+        <Item name="parabolic" value="1" description="q0 sqrt(1 - z / Lc)"/>
+        <Item name="linear" value="2" description="q0 (1 - z / Lc)"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Why a call returned fmi2Error (always logged)"/>
     <Category name="logStatusWarning" description="Warnings of the FMU and its model"/>
     <Category name="logCalls" description="Every fmi2 function call with its arguments"/>
     <Category name="logModel" description="Information messages of the model"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
+  <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.0001"/>
   <ModelVariables>
     <ScalarVariable name="motor_torque" valueReference="0" description="Motor air-gap torque on the rotor, positive driving forward" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
@@ -108,10 +121,10 @@
       <Real unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="gear.module" valueReference="200" description="Module m" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0001" max="0.1" start="0.01"/>
+      <Real unit="m" displayUnit="mm" min="0.0001" max="0.1" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="gear.pressure_angle" valueReference="201" description="Pressure angle alpha0 (reference 20 deg)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="0.0" max="0.7853981633974483" start="0.3490658503988659"/>
+      <Real unit="rad" displayUnit="deg" min="0.0" max="0.7853981633974483" start="0.3490658503988659"/>
     </ScalarVariable>
     <ScalarVariable name="gear.addendum_coeff" valueReference="202" description="Addendum coefficient ha* (addendum ha* m)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="1.0"/>
@@ -126,19 +139,19 @@
       <Real unit="1" min="0.0" start="0.38"/>
     </ScalarVariable>
     <ScalarVariable name="gear.face_width" valueReference="206" description="Face width L" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" max="1.0" start="0.125"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="1.0" start="0.125"/>
     </ScalarVariable>
     <ScalarVariable name="gear.youngs_modulus" valueReference="207" description="Young's modulus E of both wheels" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" min="0.0" start="206000000000.0"/>
+      <Real unit="Pa" displayUnit="GPa" min="0.0" start="206000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="gear.poisson_ratio" valueReference="208" description="Poisson's ratio" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="0.5" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="gear.pinion_bore_radius" valueReference="209" description="Bore (hub) radius of the pinion" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.045"/>
+      <Real unit="m" displayUnit="mm" min="0.0" start="0.045"/>
     </ScalarVariable>
     <ScalarVariable name="gear.gear_bore_radius" valueReference="210" description="Bore (hub) radius of the gear" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.11"/>
+      <Real unit="m" displayUnit="mm" min="0.0" start="0.11"/>
     </ScalarVariable>
     <ScalarVariable name="gear.pinion_teeth" valueReference="300" description="Teeth of the pinion z1 (motor side)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="1000" start="23"/>
@@ -147,16 +160,16 @@
       <Integer min="1" max="1000" start="120"/>
     </ScalarVariable>
     <ScalarVariable name="crack.depth" valueReference="220" description="Root crack depth q0 at the deepest face (0 = healthy); must stay below h_c / sin(nu)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="INF" start="0.0"/>
+      <Real unit="m" displayUnit="mm" min="0.0" max="INF" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="crack.angle" valueReference="221" description="Angle nu between the crack and the tooth centre line, in (0, pi/2] (reference 45 deg)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="0.0" max="1.5707963267948966" start="0.7853981633974483"/>
+      <Real unit="rad" displayUnit="deg" min="0.0" max="1.5707963267948966" start="0.7853981633974483"/>
     </ScalarVariable>
     <ScalarVariable name="crack.length" valueReference="222" description="Cracked length along the face width as a fraction of it, in (0, 1]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" max="1.0" start="1.0"/>
+      <Real unit="1" displayUnit="%" min="0.0" max="1.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="crack.profile" valueReference="302" description="Crack depth along the face width: 0 uniform, 1 parabolic q0 sqrt(1 - z/Lc), 2 linear q0 (1 - z/Lc)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="0"/>
+      <Enumeration declaredType="CrackProfile" min="0" max="2" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="crack.tooth" valueReference="303" description="Index of the cracked pinion tooth, 0..z1-1 (tooth c engages at pinion angle 2 pi c / z1)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="999" start="0"/>
@@ -174,7 +187,7 @@
       <Real unit="m" min="0.0" max="0.002" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="line_of_centres" valueReference="234" description="Angle of the line of centres from +x towards +z (0: motor ahead of the axle, level)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="table.points_per_mesh" valueReference="304" description="TVMS table points per mesh period, in [4, 100000]" causality="parameter" variability="fixed" initial="exact">
       <Integer min="4" max="100000" start="256"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TractionMotor" guid="{3e0ea48b-7ed8-d2f5-0391-a47c715c4ed1}" description="Inverter-fed traction motor: rated characteristic, torque-control lag, 6th and 12th harmonic pulsating torque (locogear)" version="0.1.0" license="MIT" generationTool="locogear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TractionMotor" guid="{15d748dd-f668-e279-647a-e7c0b99c1ec5}" description="Inverter-fed traction motor: rated characteristic, torque-control lag, 6th and 12th harmonic pulsating torque (locogear)" version="0.1.0" license="MIT" generationTool="locogear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TractionMotor" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -74,10 +74,10 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="3" dependencies="1 2"/>
-      <Unknown index="4" dependencies="1 2"/>
-      <Unknown index="5" dependencies="1 2"/>
-      <Unknown index="6" dependencies="2"/>
+      <Unknown index="3" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="4" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="5" dependencies="1 2" dependenciesKind="dependent dependent"/>
+      <Unknown index="6" dependencies="2" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="3"/>

@@ -482,10 +482,6 @@ impl Run {
             18 => inputs.pinion_center_z_m,
             19 => inputs.pinion_center_vx_m_s,
             20 => inputs.pinion_center_vz_m_s,
-            30 => a[w + Z],
-            31 => a[w + X],
-            32 => a[m + Z],
-            33 => a[m + X],
             // Wheel load Q of one wheel: the wheelset's normal force over its contacts.
             34 => contact.forces[k].normal_n / self.system.core.contact().contacts_per_wheelset(),
             35 => contact.forces[k].creep_n,
