@@ -30,6 +30,7 @@ use locogear::cosim::{
     COMPARED_CHANNELS, CosimOptions, PointComparison, compare_channels, run_cosim,
 };
 use locogear::master::Algorithm;
+use locogear::signal::decimate::Decimator;
 use locogear::simulate::{Channels, Scenario, run_scenario};
 
 /// Simulated time of the RMS tests (s): long enough for the crack to pass the mesh many times
@@ -83,10 +84,72 @@ fn cosim(step_s: f64, algorithm: Algorithm, stop_s: f64, sample_hz: f64) -> Chan
         .channels
 }
 
-/// The 2 s standalone run at [`GOAL_SAMPLE_HZ`], shared by the tests of this file.
-fn goal_reference() -> &'static Channels {
+/// The 2 s standalone run at every integration step (no decimation), shared by the tests of
+/// this file.
+fn goal_reference_raw() -> &'static Channels {
     static REFERENCE: OnceLock<Channels> = OnceLock::new();
-    REFERENCE.get_or_init(|| standalone(GOAL_STOP_S, GOAL_SAMPLE_HZ))
+    REFERENCE.get_or_init(|| standalone(GOAL_STOP_S, 1.0 / Scenario::default().step_s))
+}
+
+/// Samples per `interval_s` of `rate_hz` (a whole number in these tests).
+fn whole(interval_s: f64, rate_hz: f64) -> usize {
+    let n = interval_s * rate_hz;
+    assert!(
+        (n - n.round()).abs() < 1e-9,
+        "{interval_s} s x {rate_hz} Hz = {n}"
+    );
+    n.round() as usize
+}
+
+/// Every `every`-th row of `raw` (from the first), through the anti-alias decimator by
+/// `factor` (docs/model.md section 11.5).
+///
+/// The co-simulation and the standalone solver are compared through the same output path so
+/// that e measures the coupling alone: both as the instantaneous values at the communication
+/// points (every H), then the same filter. Their own decimated outputs are not comparable above
+/// H = the internal step h: the standalone decimator sees every step, the co-simulation's only
+/// every H, so the content between 1 / (2H) and 1 / (2h) passes the one filter differently from
+/// the other (aliased on the coarser grid).
+fn through_the_same_output(raw: &Channels, every: usize, factor: usize) -> Channels {
+    let mut out = Channels {
+        names: raw.names.clone(),
+        units: raw.units.clone(),
+        time_s: Vec::new(),
+        data: vec![Vec::new(); raw.names.len()],
+    };
+    let mut decimator = Decimator::new(factor, raw.names.len()).expect("a valid factor");
+    let mut row = vec![0.0; raw.names.len()];
+    let mut emit = |t: f64, y: &[f64]| -> Result<(), ()> {
+        out.push_row(t, y);
+        Ok(())
+    };
+    for i in (0..raw.time_s.len()).step_by(every) {
+        for (x, column) in row.iter_mut().zip(&raw.data) {
+            *x = column[i];
+        }
+        decimator.push(raw.time_s[i], &row, &mut emit).unwrap();
+    }
+    decimator.finish(&mut emit).unwrap();
+    out
+}
+
+/// The co-simulation at communication step `step_s` and the standalone run `raw_reference`
+/// (every integration step), both through [`through_the_same_output`] to `hz`.
+fn compared_through_the_same_output(
+    step_s: f64,
+    stop_s: f64,
+    hz: f64,
+    raw_reference: &Channels,
+) -> Vec<PointComparison> {
+    let internal = Scenario::default().step_s;
+    let factor = whole(1.0 / hz, 1.0 / step_s);
+    let co = through_the_same_output(
+        &cosim(step_s, Algorithm::default(), stop_s, 1.0 / step_s),
+        1,
+        factor,
+    );
+    let reference = through_the_same_output(raw_reference, whole(step_s, 1.0 / internal), factor);
+    compare(&co, &reference, stop_s)
 }
 
 fn compare(co: &Channels, reference: &Channels, stop_s: f64) -> Vec<PointComparison> {
@@ -105,14 +168,10 @@ fn report(label: &str, c: &[PointComparison]) {
 #[test]
 fn default_algorithm_reproduces_the_standalone_signals_point_by_point() {
     assert_eq!(Algorithm::default(), Algorithm::Interpolated);
-    let reference = goal_reference();
+    let reference = goal_reference_raw();
     let internal = Scenario::default().step_s;
     for step in [internal, 4.0 * internal] {
-        let c = compare(
-            &cosim(step, Algorithm::default(), GOAL_STOP_S, GOAL_SAMPLE_HZ),
-            reference,
-            GOAL_STOP_S,
-        );
+        let c = compared_through_the_same_output(step, GOAL_STOP_S, GOAL_SAMPLE_HZ, reference);
         report(&format!("interpolated H = {step:e} s"), &c);
         for x in &c {
             // issue 17: e < 1 % at the internal step and at 4 times it
@@ -132,13 +191,13 @@ fn default_algorithm_error_falls_at_third_order_in_the_step() {
     // steps per sample for all three steps.
     let stop = 1.0;
     let hz = 1_250.0;
-    let reference = standalone(stop, hz);
     let internal = Scenario::default().step_s;
+    let reference = standalone(stop, 1.0 / internal);
     let steps = [8.0 * internal, 4.0 * internal, 2.0 * internal];
     let errors: Vec<Vec<f64>> = steps
         .iter()
         .map(|&h| {
-            let c = compare(&cosim(h, Algorithm::default(), stop, hz), &reference, stop);
+            let c = compared_through_the_same_output(h, stop, hz, &reference);
             report(&format!("interpolated H = {h:e} s"), &c);
             c.iter().map(|x| x.e).collect()
         })
