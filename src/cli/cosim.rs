@@ -291,35 +291,41 @@ fn cosim_error(e: CosimError, interrupt: &Interrupt) -> anyhow::Error {
 }
 
 /// Whether the package's SystemStructure.ssd has the locomotive's components (LocomotiveTrack and
-/// drive1..drive4); reads the SSD only, unpacking nothing else.
-fn has_locomotive(path: &Path) -> anyhow::Result<bool> {
+/// drive1..drive4); reads the SSD only, unpacking nothing else. A package it cannot read counts
+/// as no locomotive: the importer then opens it under its unpack budget and says why it is
+/// refused, in one place and in its own words.
+fn has_locomotive(path: &Path) -> bool {
     use std::io::Read;
-    let file =
-        std::fs::File::open(path).with_context(|| format!("cannot read {}", path.display()))?;
-    let mut zip = zip::ZipArchive::new(std::io::BufReader::new(file))
-        .map_err(|e| BadInput(format!("{}: not a zip archive: {e}", path.display())))?;
-    let mut entry = zip.by_name("SystemStructure.ssd").map_err(|_| {
-        BadInput(format!(
-            "{}: no SystemStructure.ssd in the package",
-            path.display()
-        ))
-    })?;
+    let Ok(file) = std::fs::File::open(path) else {
+        return false;
+    };
+    let Ok(mut zip) = zip::ZipArchive::new(std::io::BufReader::new(file)) else {
+        return false;
+    };
+    let Ok(mut entry) = zip.by_name("SystemStructure.ssd") else {
+        return false;
+    };
     let mut xml = String::new();
     // The SSD is text of a few hundred kB at most; the unpack budget bounds the real read.
-    (&mut entry)
+    if (&mut entry)
         .take(64 << 20)
         .read_to_string(&mut xml)
-        .with_context(|| format!("reading SystemStructure.ssd of {}", path.display()))?;
-    let ssd = locogear::master::ssp::read_ssd(&xml)?;
+        .is_err()
+    {
+        return false;
+    }
+    let Ok(ssd) = locogear::master::ssp::read_ssd(&xml) else {
+        return false;
+    };
     let names: Vec<&str> = ssd
         .system
         .components
         .iter()
         .map(|c| c.name.as_str())
         .collect();
-    Ok(names.contains(&locogear::cosim::locomotive_ssp::LOCOMOTIVE)
+    names.contains(&locogear::cosim::locomotive_ssp::LOCOMOTIVE)
         && (1..=locogear::cosim::locomotive_ssp::DRIVES)
-            .all(|k| names.contains(&locogear::cosim::locomotive_ssp::drive_name(k).as_str())))
+            .all(|k| names.contains(&locogear::cosim::locomotive_ssp::drive_name(k).as_str()))
 }
 
 /// `component.variable=value`: true/false as Boolean, a whole number as Integer (set as a Real
@@ -378,18 +384,19 @@ fn run_general(
             .map(|s| parse_set(s))
             .collect::<anyhow::Result<_>>()?,
     };
-    std::fs::create_dir_all(&args.out)
-        .with_context(|| format!("cannot create {}", args.out.display()))?;
-    let path = args.out.join("responses.csv");
-    let file =
-        std::fs::File::create(&path).with_context(|| format!("cannot write {}", path.display()))?;
     let cancelled = || interrupt.is_set();
     let control = CosimControl {
         unpack: args.unpack.budget(),
         cancelled: &cancelled,
     };
+    // The package is opened (and refused, if it must be) before anything is written to --out.
     let prepared = locogear::cosim::general::prepare(&options, &control)
         .map_err(|e| cosim_error(e, interrupt))?;
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("cannot create {}", args.out.display()))?;
+    let path = args.out.join("responses.csv");
+    let file =
+        std::fs::File::create(&path).with_context(|| format!("cannot write {}", path.display()))?;
     let names: Vec<String> = prepared.columns.iter().map(|c| c.name.clone()).collect();
     let units: Vec<&str> = prepared.columns.iter().map(|c| c.unit.as_str()).collect();
     let mut sink = locogear::simulate::CsvChannelWriter::new(file, &names, &units)
@@ -443,7 +450,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     // Installed before anything is unpacked, so that no folder can outlive a signal.
     let interrupt = Interrupt::install()?;
     let system = system_package(args.ssp.as_deref())?;
-    let with_locomotive = has_locomotive(&system.path)?;
+    let with_locomotive = has_locomotive(&system.path);
     if !(with_locomotive && args.record.is_empty() && args.set.is_empty()) {
         return run_general(&args, algorithm, &system.path, with_locomotive, &interrupt);
     }
