@@ -255,14 +255,15 @@ fn started(reals: &[(&str, f64)]) -> Harness<LocomotiveTrack> {
     h
 }
 
-/// Mean of the four wheel-rail normal forces (N).
-fn mean_normal_force(h: &mut Harness<LocomotiveTrack>) -> f64 {
+/// Mean axle load of the four wheelsets (N): each wheelset's two wheel loads Q
+/// (`wheel_rail[k].wheel_load`, one wheel; the default `contact.contacts_per_wheelset` = 2).
+fn mean_axle_load(h: &mut Harness<LocomotiveTrack>) -> f64 {
     let names: Vec<u32> = (1..=4)
-        .map(|k| vr(&format!("wheel_rail[{k}].normal_force")))
+        .map(|k| vr(&format!("wheel_rail[{k}].wheel_load")))
         .collect();
-    let (status, p) = h.get_real(&names);
+    let (status, q) = h.get_real(&names);
     assert_eq!(status, fmi2OK);
-    p.iter().sum::<f64>() / 4.0
+    2.0 * q.iter().sum::<f64>() / 4.0
 }
 
 #[test]
@@ -334,14 +335,14 @@ fn a_heavier_car_body_loads_the_wheels_by_the_closed_form() {
     let mut h = started(&[]);
     let reference = (M_C / 4.0 + M_B / 2.0 + M_W + M_M) * G;
     assert!((reference - 218_767.905).abs() < 1e-3);
-    let p = mean_normal_force(&mut h);
+    let p = mean_axle_load(&mut h);
     assert!(
         (p - reference).abs() < 1e-6 * reference,
         "{p} vs {reference}"
     );
     let mut h = started(&[("vehicle.carbody_mass", 1.5 * M_C)]);
     let heavier = (1.5 * M_C / 4.0 + M_B / 2.0 + M_W + M_M) * G;
-    let p = mean_normal_force(&mut h);
+    let p = mean_axle_load(&mut h);
     assert!((p - heavier).abs() < 1e-6 * heavier, "{p} vs {heavier}");
 }
 
