@@ -164,16 +164,22 @@ def parameter_set(path):
     return parameters
 
 
+def cracked_parameter_set(path):
+    """The .ssd's parameter bindings with drive 1's crack of the master runs: the package is
+    healthy by default and the master runs with --crack-depth CRACK_MM, so fmpy gets the same
+    crack on drive 1."""
+    parameters = parameter_set(path)
+    parameters.parameters = [p for p in parameters.parameters if p.name != "drive1.crack.depth"]
+    parameters.parameters.append(Parameter(name="drive1.crack.depth", type="Real", value=CRACK_MM * 1e-3))
+    return parameters
+
+
 def test_fmpy_simulate_ssp_agrees_with_the_jacobi_master(built, tmp_path):
     stop, step = 0.5, 2e-5
     run_master(tmp_path / "master", stop, step)
     master = read_csv(tmp_path / "master" / "responses.csv")
     observed = ssp_with_observed_outputs(tmp_path, MAIN)
-    # The package is healthy by default; the master runs with --crack-depth CRACK_MM, so fmpy
-    # gets the same crack on drive 1.
-    parameters = parameter_set(observed)
-    parameters.parameters = [p for p in parameters.parameters if p.name != "drive1.crack.depth"]
-    parameters.parameters.append(Parameter(name="drive1.crack.depth", type="Real", value=CRACK_MM * 1e-3))
+    parameters = cracked_parameter_set(observed)
     result = simulate_ssp(
         str(observed), stop_time=stop, step_size=step, parameter_set=parameters
     )
@@ -274,7 +280,9 @@ def test_fmpy_jacobi_with_an_initial_exchange_is_the_jacobi_master(built, tmp_pa
     run_master(tmp_path / "master", stop, step)
     master = read_csv(tmp_path / "master" / "responses.csv")
     observed = ssp_with_observed_outputs(tmp_path, MAIN)
-    time, values = fmpy_jacobi_with_initial_exchange(observed, stop, step, parameter_set(observed))
+    time, values = fmpy_jacobi_with_initial_exchange(
+        observed, stop, step, cracked_parameter_set(observed)
+    )
     keys_fmpy = np.round((time + step) / step).astype(np.int64)
     keys_master = np.round(master["time"] / step).astype(np.int64)
     common, i_fmpy, i_master = np.intersect1d(keys_fmpy, keys_master, return_indices=True)
