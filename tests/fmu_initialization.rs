@@ -220,7 +220,7 @@ fn gear_transmission_outputs_in_initialization_mode_are_those_after_it() {
 }
 
 #[test]
-#[ignore = "issue 11 item 2, unfinished: the perturbation check still finds mismatches (see the report of branch init); run with --ignored"]
+#[ignore = "issue 11 item 2, open: the check restores an input to its last set value after a step, but the model runs on the extrapolated value by then, so the outputs do not come back (a flaw of the check, not yet fixed)"]
 fn gear_transmission_declares_exactly_the_inputs_its_outputs_move_with() {
     let mut h = gt_in_init(&|_| {});
     let moved = input_moves(&mut h, &gt_steps());
@@ -242,7 +242,7 @@ fn gear_transmission_declares_exactly_the_inputs_its_outputs_move_with() {
 }
 
 #[test]
-#[ignore = "issue 11 item 2, unfinished: the perturbation check still finds mismatches (see the report of branch init); run with --ignored"]
+#[ignore = "issue 11 item 2, open: the check perturbs gear.dedendum_coeff alone, which breaks the rule dedendum = addendum + clearance (a flaw of the check, not yet fixed)"]
 fn gear_transmission_declares_exactly_the_parameters_its_initial_outputs_move_with() {
     let base = all_outputs(&mut gt_in_init(&|_| {}));
     let names = outputs::<GearTransmission>();
@@ -338,7 +338,7 @@ fn locomotive_track_outputs_in_initialization_mode_are_those_after_it() {
 }
 
 #[test]
-#[ignore = "issue 11 item 2, unfinished: the perturbation check still finds mismatches (see the report of branch init); run with --ignored"]
+#[ignore = "issue 11 item 2, open: LocomotiveTrack over-declares its InitialUnknowns parameters (every acceleration lists speed, which moves none of them); the per-output lists need refining"]
 fn locomotive_track_declares_exactly_the_inputs_and_parameters_its_outputs_move_with() {
     let steps: Vec<(u32, f64)> = lt_inputs().into_iter().map(|(vr, _)| (vr, 100.0)).collect();
     let mut h = lt_in_init(&|_| {});
