@@ -65,6 +65,14 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--speed", metavar="KMH", type=float, help="constant speed [km/h] (default 100)")
     p.add_argument("--transient", metavar="S", type=float,
                    help="initial transient skipped before the analysis [s] (default 0.25)")
+    # Flags of `locogear study` the Dask runner does not carry out (yet): accepted so that the
+    # two command lines stay one, and refused with a clear error in `run`.
+    p.add_argument("--system", metavar="FILE.ssp",
+                   help="not available here: co-simulated studies of an SSP system run with "
+                        "`locogear study --system`")
+    p.add_argument("--keep-responses", action="store_true", default=None,
+                   help="not available here: keeping each case's responses.csv runs with "
+                        "`locogear study --keep-responses`")
     p.add_argument("--jobs", metavar="N", type=int,
                    help="workers of the LocalCluster (default: the cores); with --scheduler "
                         "only reported")
@@ -159,6 +167,11 @@ def run(args: argparse.Namespace, out=sys.stdout) -> int:
     if args.preset is not None:
         print(f"error: {_preset_message(args.out)}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    for given, flag in ((args.system, "--system"), (args.keep_responses, "--keep-responses")):
+        if given is not None:
+            print(f"error: {flag} is not available in the Dask runner; run `locogear study "
+                  f"{flag} ...` instead", file=sys.stderr)
+            return EXIT_BAD_INPUT
     try:
         plan = locogear.plan_study(**{k: getattr(args, k) for k in FLAGS})
     except ValueError as e:

@@ -116,9 +116,9 @@ fn sim_error(e: SimError) -> anyhow::Error {
 pub fn run(args: Args) -> anyhow::Result<()> {
     let s = scenario(&args)?;
     let columns = selected_columns(&args.channels)?;
-    if let Some(warning) = s.output_rate_warning() {
-        eprintln!("warning: {warning}");
-    }
+    // Said when the run starts (its first progress report), so that bad input is the first
+    // thing on stderr.
+    let mut rate_warning = s.output_rate_warning();
     let bar = if std::io::stderr().is_terminal() {
         let bar = ProgressBar::new(1000);
         bar.set_style(
@@ -140,7 +140,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     let result = run_scenario_into(
         &s,
-        &mut |f| bar.set_position((f * 1000.0) as u64),
+        &mut |f| {
+            if let Some(warning) = rate_warning.take() {
+                bar.suspend(|| eprintln!("warning: {warning}"));
+            }
+            bar.set_position((f * 1000.0) as u64)
+        },
         &mut sink,
     )
     .map_err(sim_error);
