@@ -192,13 +192,21 @@ fn seating_parameter(vr: u32) -> bool {
     )
 }
 
+/// Parameters the seating reads through the mean stiffness and the backlash alone (the pinion
+/// angle and the DTE): the seating parameters but the cracked tooth's number, which moves the
+/// crack around the pinion but not the mean of the table over a revolution.
+fn mean_seating_parameter(vr: u32) -> bool {
+    seating_parameter(vr) && vr != VR_CRACK_TOOTH
+}
+
 /// What each output depends on in Initialization Mode and right after it, where the pinion is
-/// seated for the current inputs (module docs of [`super::model`]): the pinion angle and the
-/// stiffness k(theta) on the seating inputs and parameters; the pinion speed
-/// `(r_b2 / r_b1) gear_speed` on the gear speed and the base-radius parameters (module, pressure
-/// angle, teeth); the DTE, which the seating makes the static deflection
-/// `delta_0 = +-b + T_m / (r_b1 k_mean)`, on the motor torque and the seating parameters but the
-/// line of centres (the gear angle and the centre offset cancel); the mesh loads
+/// seated for the current inputs (module docs of [`super::model`]): the stiffness k(theta) on the
+/// seating inputs and parameters, the pinion angle on the same but the cracked tooth's number
+/// ([`mean_seating_parameter`]); the pinion speed `(r_b2 / r_b1) gear_speed = (z2 / z1)
+/// gear_speed` on the gear speed and the two tooth counts (module and pressure angle cancel in
+/// the ratio of the base radii); the DTE, which the seating makes the static deflection
+/// `delta_0 = +-b + T_m / (r_b1 k_mean)`, on the motor torque and the mean-seating parameters but
+/// the line of centres (the gear angle and the centre offset cancel); the mesh loads
 /// `k(theta) f(delta_0) + c_m delta'` on every input but the gear speed (the seated pinion turns at
 /// the kinematic ratio, so the gear speed cancels in `delta'`) and every parameter but the internal
 /// step.
@@ -219,22 +227,21 @@ fn initial_dependencies(output: u32) -> Vec<&'static str> {
             .collect::<Vec<_>>()
     };
     let (mut deps, params) = match output {
-        VR_PINION_ANGLE | VR_MESH_STIFFNESS => (
+        VR_MESH_STIFFNESS => (
             inputs(&|vr| SEATING_INPUTS.contains(&vr)),
             parameters(&seating_parameter),
         ),
+        VR_PINION_ANGLE => (
+            inputs(&|vr| SEATING_INPUTS.contains(&vr)),
+            parameters(&mean_seating_parameter),
+        ),
         VR_PINION_SPEED => (
             inputs(&|vr| vr == VR_GEAR_SPEED),
-            parameters(&|vr| {
-                matches!(
-                    vr,
-                    VR_MODULE | VR_PRESSURE_ANGLE | VR_PINION_TEETH | VR_GEAR_TEETH
-                )
-            }),
+            parameters(&|vr| matches!(vr, VR_PINION_TEETH | VR_GEAR_TEETH)),
         ),
         VR_DTE => (
             inputs(&|vr| vr == VR_MOTOR_TORQUE),
-            parameters(&|vr| seating_parameter(vr) && vr != VR_LINE_OF_CENTRES),
+            parameters(&|vr| mean_seating_parameter(vr) && vr != VR_LINE_OF_CENTRES),
         ),
         _ => (
             inputs(&|vr| vr != VR_GEAR_SPEED),

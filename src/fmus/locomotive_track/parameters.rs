@@ -146,7 +146,7 @@ pub static PARAMETERS: [Parameter<LocomotiveTrackParams>; 60] = [
     fmu_real! { name: "vehicle.half_wheelbase", vr: VR_VEHICLE + 9, unit: "m", scale: One,
     min: Some(0.3), max: Some(5.0), library: ["vehicle.half_wheelbase_m"], field: vehicle.half_wheelbase_m,
     text: "Half wheelbase of a bogie l_w (default 1.50 m)" },
-    fmu_real! { name: "vehicle.wheel_radius", vr: VR_VEHICLE + 10, unit: "m", scale: One,
+    fmu_real! { name: "vehicle.wheel_radius", vr: VR_WHEEL_RADIUS, unit: "m", scale: One,
     min: Some(0.1), max: Some(2.0), library: ["vehicle.wheel_radius_m", "contact.wheel_radius_m"], field: vehicle.wheel_radius_m,
     text: "Wheel rolling radius R, of the bodies and of the contact (default 0.625 m)" },
     fmu_real! { name: "vehicle.primary_vertical_stiffness", vr: VR_VEHICLE + 11, unit: "N/m", scale: One,

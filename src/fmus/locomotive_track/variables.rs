@@ -31,6 +31,8 @@ pub const VR_END_MARGIN: u32 = 9;
 /// First value reference of the vehicle parameters `vehicle.*` (10..=39, in the order of
 /// [`crate::vehicle::VehicleParams`]).
 pub const VR_VEHICLE: u32 = 10;
+/// Value reference of `vehicle.wheel_radius`.
+pub const VR_WHEEL_RADIUS: u32 = VR_VEHICLE + 10;
 /// First value reference of the track parameters `track.*` (40..=54, in the order of
 /// [`crate::track::TrackParams`]; `track.mode_ratio` and `track.end_margin` keep 5 and 9).
 pub const VR_TRACK: u32 = 40;
@@ -171,15 +173,58 @@ fn load_inputs_of_dof(vehicle: &Vehicle, dof: usize) -> Vec<String> {
     names
 }
 
-/// The parameters the initial state reads (the steady running solve of
-/// `Run::start` in [`super::model`]): every parameter for the motor torque command (the speed
-/// controller starts from the solved state with the target speed and the internal step), every
-/// parameter but the target speed and the internal step for the other outputs (the static state
-/// and its accelerations).
-fn initial_parameters(output_is_motor_torque: bool) -> Vec<String> {
+/// Which part of the initial state (the steady running solve of `Run::start` in
+/// [`super::model`]) an output is read from, and so which parameters it depends on in
+/// Initialization Mode.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum InitialSource {
+    /// The motor torque command: the speed controller started from the steady state, which reads
+    /// the speed, the target speed, the train resistance, the internal step and the wheel radius
+    /// (the steady traction torque `F_res r_w / (4 i)`; the gear ratio is no parameter here).
+    TorqueCommand,
+    /// A body's rolling velocity: every body starts at the set speed.
+    RollingVelocity,
+    /// A vertical velocity or the gear angle: zero at the start, whatever the parameters.
+    Zero,
+    /// The rest (displacements, spin speeds, wheel loads, creep forces, accelerations): the
+    /// static and steady solve, which reads every parameter of the vehicle, the track, the
+    /// contact, the irregularity and the traction but the target speed and the internal step.
+    SteadySolve,
+}
+
+impl InitialSource {
+    /// The source of the output called `name`.
+    fn of(name: &str) -> Self {
+        let field = name.rsplit('.').next().unwrap_or(name);
+        match field {
+            "motor_torque" => Self::TorqueCommand,
+            "gear_center_vx" | "pinion_center_vx" => Self::RollingVelocity,
+            _ if name == "vehicle.speed" => Self::RollingVelocity,
+            "gear_center_vz" | "pinion_center_vz" | "gear_angle" => Self::Zero,
+            _ => Self::SteadySolve,
+        }
+    }
+
+    /// Whether the output reads parameter `vr` in Initialization Mode.
+    fn reads(self, vr: u32) -> bool {
+        match self {
+            Self::TorqueCommand => matches!(
+                vr,
+                VR_SPEED | VR_TARGET_SPEED | VR_RESISTANCE | VR_STEP | VR_WHEEL_RADIUS
+            ),
+            Self::RollingVelocity => vr == VR_SPEED,
+            Self::Zero => false,
+            Self::SteadySolve => !matches!(vr, VR_TARGET_SPEED | VR_STEP),
+        }
+    }
+}
+
+/// The parameters output `name` reads in Initialization Mode ([`InitialSource`]).
+fn initial_parameters(name: &str) -> Vec<String> {
+    let source = InitialSource::of(name);
     super::parameters::PARAMETERS
         .iter()
-        .filter(|p| output_is_motor_torque || !matches!(p.vr, VR_TARGET_SPEED | VR_STEP))
+        .filter(|p| source.reads(p.vr))
         .map(|p| p.name.to_string())
         .collect()
 }
@@ -189,12 +234,12 @@ fn names(v: &[String]) -> Vec<&str> {
 }
 
 /// Sets the ModelStructure of output `v` (see [`load_inputs_of_dof`], [`initial_parameters`]).
-fn with_dependencies(v: Variable, vehicle: &Vehicle, motor_torque: bool) -> Variable {
+fn with_dependencies(v: Variable, vehicle: &Vehicle) -> Variable {
     let inputs = acceleration_dof(v.vr)
         .map(|d| load_inputs_of_dof(vehicle, d))
         .unwrap_or_default();
     let mut initial = inputs.clone();
-    initial.extend(initial_parameters(motor_torque));
+    initial.extend(initial_parameters(&v.name));
     v.depends_on(&names(&inputs))
         .initially_depends_on(&names(&initial))
 }
@@ -229,7 +274,6 @@ pub fn variables() -> Vec<Variable> {
                     .unit(unit)
                     .describe(text),
                 &vehicle,
-                i == 0,
             ));
         }
         for (i, (name, unit)) in AXLE_NAMES.iter().enumerate() {
@@ -245,7 +289,6 @@ pub fn variables() -> Vec<Variable> {
                     "Wheel-rail force on the wheelset (both wheels)"
                 }),
                 &vehicle,
-                false,
             ));
         }
     }
@@ -268,7 +311,6 @@ pub fn variables() -> Vec<Variable> {
                 _ => "Acceleration (at the current state and inputs)",
             }),
             &vehicle,
-            false,
         );
         // Speeds read in km/h (the scenario's unit).
         vars.push(if unit == "m/s" {
