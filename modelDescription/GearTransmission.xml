@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GearTransmission" guid="{c61869be-4318-7235-3ad9-b2faadc8f2f1}" description="One locomotive traction drive unit: rotor and pinion meshing with the axle gear, cracked-tooth TVMS, backlash and mesh damping" version="0.1.0" license="MIT" generationTool="locogear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="GearTransmission" guid="{211e8010-c6cb-259d-2e68-476dc30081b9}" description="One locomotive traction drive unit: rotor and pinion meshing with the axle gear, cracked-tooth TVMS, backlash and mesh damping" version="0.1.0" license="MIT" generationTool="locogear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="GearTransmission" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="8" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -189,8 +189,8 @@
     <ScalarVariable name="line_of_centres" valueReference="234" description="Angle of the line of centres from +x towards +z (0: motor ahead of the axle, level)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="table.points_per_mesh" valueReference="304" description="TVMS table points per mesh period, in [4, 100000]" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="4" max="100000" start="256"/>
+    <ScalarVariable name="table.points_per_mesh" valueReference="304" description="TVMS table points per mesh period, in [64, 100000] (64 keeps the mean within 1 %)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="64" max="100000" start="256"/>
     </ScalarVariable>
     <ScalarVariable name="table.slices" valueReference="305" description="Strips across the face width for the crack, in [1, 10000]" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="10000" start="40"/>

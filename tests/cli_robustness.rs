@@ -189,7 +189,7 @@ fn size_like_flags_have_limits_named_in_the_error_and_the_help() {
     assert!(!out.exists());
     for (command, needle) in [
         ("analyze", "8 to 65536"),
-        ("stiffness", "4 to 100000"),
+        ("stiffness", "64 to 100000"),
         ("study", "2 to 100"),
         ("study", "capped"),
     ] {

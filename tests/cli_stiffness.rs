@@ -70,7 +70,7 @@ fn csv_and_png_are_written() {
     let out = locogear(&[
         "stiffness",
         "--points",
-        "16",
+        "64",
         "--crack-depth",
         "3",
         "--crack-profile",
@@ -96,7 +96,7 @@ fn csv_and_png_are_written() {
     let rows: Vec<Vec<f64>> = lines
         .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
         .collect();
-    assert_eq!(rows.len(), 23 * 16);
+    assert_eq!(rows.len(), 23 * 64);
     let crack = CrackParams {
         depth_mm: 3.0,
         profile: CrackProfile::Linear,
@@ -104,7 +104,7 @@ fn csv_and_png_are_written() {
         ..CrackParams::default()
     };
     let tp = TableParams {
-        points_per_mesh: 16,
+        points_per_mesh: 64,
         ..TableParams::default()
     };
     let t = TvmsTable::build(&GearPairParams::default(), &crack, &tp).unwrap();
@@ -136,8 +136,8 @@ fn example_config_loads_and_flags_override_it() {
         "--format",
         "json",
     ];
-    let from_file = json(&[&base[..], &["--points", "32"]].concat());
-    let healthy = json(&[&base[..], &["--points", "32", "--crack-depth", "0"]].concat());
+    let from_file = json(&[&base[..], &["--points", "64"]].concat());
+    let healthy = json(&[&base[..], &["--points", "64", "--crack-depth", "0"]].concat());
     assert!(from_file["cracked_mean"].as_f64() < healthy["cracked_mean"].as_f64());
     assert_eq!(healthy["cracked_mean"], healthy["healthy_mean"]);
 }
@@ -180,6 +180,16 @@ fn bad_input_exits_with_2_and_names_field_value_and_limit() {
         &["table.slices", "[1, 10000]"],
     );
     assert_bad_input(&["stiffness", "--points", "2"], &["table.points_per_mesh"]);
+    // Issue 14 item 7: a table too coarse for the stated accuracy (7 points moved the mean by
+    // 6 %) is refused, naming the field, the value and the limit.
+    assert_bad_input(
+        &["stiffness", "--points", "7"],
+        &["table.points_per_mesh", "7", "[64, 100000]"],
+    );
+    assert_bad_input(
+        &["stiffness", "--points", "63"],
+        &["table.points_per_mesh", "63", "[64, 100000]"],
+    );
     assert_bad_input(&["stiffness", "--crack-profile", "wavy"], &["wavy"]);
     assert_bad_input(
         &["stiffness", "--config", "no/such/file.toml"],

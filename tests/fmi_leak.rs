@@ -67,7 +67,7 @@ fn oscillator_cycle() {
 fn gear_transmission_cycle() {
     let mut h = Harness::<GearTransmission>::new().expect("instantiate");
     assert_eq!(
-        h.set_integer(&[gt::VR_POINTS_PER_MESH, gt::VR_SLICES], &[32, 4]),
+        h.set_integer(&[gt::VR_POINTS_PER_MESH, gt::VR_SLICES], &[64, 4]),
         fmi2OK
     );
     assert_eq!(h.set_real(&[gt::VR_CRACK_DEPTH], &[5e-3]), fmi2OK);

@@ -56,7 +56,7 @@ fn errors<M: FmuModel>(h: &Harness<M>) -> Vec<String> {
 fn gear() -> Harness<GearTransmission> {
     let mut h = Harness::<GearTransmission>::new().expect("instantiate");
     assert_eq!(
-        h.set_integer(&[gt::VR_POINTS_PER_MESH, gt::VR_SLICES], &[32, 4]),
+        h.set_integer(&[gt::VR_POINTS_PER_MESH, gt::VR_SLICES], &[64, 4]),
         fmi2OK
     );
     gear_inputs(&mut h, 0.0);
@@ -305,7 +305,7 @@ fn a_communication_step_of_1e9_s_is_refused_by_every_model() {
     refuses_a_long_step::<Oscillator>(|_| {});
     refuses_a_long_step::<GearTransmission>(|h| {
         assert_eq!(
-            h.set_integer(&[gt::VR_POINTS_PER_MESH, gt::VR_SLICES], &[32, 4]),
+            h.set_integer(&[gt::VR_POINTS_PER_MESH, gt::VR_SLICES], &[64, 4]),
             fmi2OK
         );
     });

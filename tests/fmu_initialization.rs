@@ -159,7 +159,7 @@ fn is_input<M: FmuModel>(name: &str) -> bool {
 
 // ---------------------------------------------------------------------------- GearTransmission
 
-const POINTS: i32 = 32;
+const POINTS: i32 = 64;
 const SLICES: i32 = 4;
 
 /// A drive with some torque, rolling at 44.4 rad/s, the centres a little apart and moving

@@ -15,7 +15,7 @@ const OMEGA_G: f64 = 44.4;
 /// Communication step of the runs (s).
 const H: f64 = 1e-3;
 /// Table resolution of these tests: the layer's behaviour does not need the defaults' 256 x 40.
-const POINTS: i32 = 32;
+const POINTS: i32 = 64;
 const SLICES: i32 = 4;
 
 fn small() -> Harness<GearTransmission> {

@@ -2,7 +2,8 @@
 //! method B, crack behaviour, quadrature convergence.
 
 use locogear::gear::{
-    CrackParams, CrackProfile, GearPairParams, PairGeometry, TableParams, TvmsTable,
+    CrackParams, CrackProfile, GearPairParams, MIN_POINTS_PER_MESH, PairGeometry, TableParams,
+    TvmsTable,
 };
 use std::f64::consts::PI;
 
@@ -264,9 +265,10 @@ fn uniform_crack_on_n_slices_equals_one_slice() {
 #[test]
 fn quadrature_converges_when_the_points_are_doubled() {
     // Doubling the Gauss–Legendre points must change the mean by < 1e-6 relative, healthy and
-    // cracked (the crack adds a kink inside the integration range), also on a coarse table grid.
+    // cracked (the crack adds a kink inside the integration range), also on the coarsest table
+    // grid allowed (the widest integration cells).
     let p = GearPairParams::default();
-    for ppm in [8, 256] {
+    for ppm in [MIN_POINTS_PER_MESH, 256] {
         for c in [
             CrackParams::default(),
             cracked(9.0, 60.0, CrackProfile::Parabolic),
@@ -303,12 +305,12 @@ fn table_matches_an_independent_single_interval_integration() {
     let g = PairGeometry::new(&p).unwrap();
     let model = MeshModel::new(&g);
     let c = cracked(7.0, 100.0, CrackProfile::Uniform);
-    let t = TvmsTable::build(&p, &c, &table(32, 1)).unwrap();
+    let t = TvmsTable::build(&p, &c, &table(64, 1)).unwrap();
     let beam = c.beam(&g, 7e-3);
     let rule = GaussLegendre::new(48);
-    let step = g.base_pitch_m / 32.0;
+    let step = g.base_pitch_m / 64.0;
     // Point i of the cracked tooth's first mesh period in single contact: only its pair carries.
-    for i in 0..32 {
+    for i in 0..64 {
         let d = i as f64 * step;
         if t.pairs_at_points()[i] != 1 {
             continue;
@@ -534,4 +536,37 @@ fn healthy_and_cracked_tables_from_one_pair_equal_the_tables_built_apart() {
     let none = locogear::gear::CrackedPair::new(&p, &CrackParams::default(), &tp).unwrap();
     let (h, k) = none.healthy_and_cracked();
     assert_eq!((&h, &k), (&healthy, &healthy));
+}
+
+/// Issue 14 item 7: the coarsest table allowed keeps the mean mesh stiffness within the stated
+/// accuracy (docs on `MIN_POINTS_PER_MESH`: within 1 % of the converged table, 0.7 % at most from
+/// 64 points on), healthy and with a 5 mm crack; one point fewer is refused.
+#[test]
+fn the_coarsest_table_allowed_keeps_the_mean_within_the_stated_accuracy() {
+    let p = GearPairParams::default();
+    for c in [
+        CrackParams::default(),
+        cracked(5.0, 100.0, CrackProfile::Uniform),
+    ] {
+        let converged = TvmsTable::build(&p, &c, &table(4096, 1)).unwrap().mean();
+        let mut worst: f64 = 0.0;
+        for n in MIN_POINTS_PER_MESH..=MIN_POINTS_PER_MESH + 16 {
+            let mean = TvmsTable::build(&p, &c, &table(n, 1)).unwrap().mean();
+            let rel = ((mean - converged) / converged).abs();
+            println!("depth {} mm, {n} points: {:.3} %", c.depth_mm, 100.0 * rel);
+            worst = worst.max(rel);
+        }
+        assert!(
+            worst < 0.007,
+            "depth {} mm: {:.3} %",
+            c.depth_mm,
+            100.0 * worst
+        );
+        // 7 points, which moved the mean by 6 % (issue 14's report), are refused.
+        let coarse = TvmsTable::build(&p, &c, &table(7, 1));
+        assert!(coarse.is_err(), "7 points accepted");
+    }
+    let e = TvmsTable::healthy(&p, &table(MIN_POINTS_PER_MESH - 1, 1)).unwrap_err();
+    assert_eq!(e.field, "table.points_per_mesh");
+    assert!(e.to_string().contains("[64, 100000]"), "{e}");
 }

@@ -63,7 +63,8 @@ pub struct Args {
     /// Strips across the face width (1 to 10000).
     #[arg(long, value_name = "N")]
     pub slices: Option<usize>,
-    /// Table points per mesh period (4 to 100000, and pinion teeth x points at most 10000000).
+    /// Table points per mesh period (64 to 100000, and pinion teeth x points at most 10000000;
+    /// 64 keeps the mean stiffness within 1 % of the converged table).
     #[arg(long, value_name = "N")]
     pub points: Option<usize>,
     /// Write the table as CSV: pinion angle, healthy and cracked stiffness, pairs in contact.

@@ -33,4 +33,4 @@ pub mod tvms;
 
 pub use crack::{CrackParams, CrackProfile};
 pub use geometry::{GearPairParams, PairGeometry};
-pub use tvms::{AngleRange, CrackedPair, TableParams, TvmsTable};
+pub use tvms::{AngleRange, CrackedPair, MIN_POINTS_PER_MESH, TableParams, TvmsTable};

@@ -31,6 +31,12 @@ use super::pair_stiffness::{MeshModel, SectionMoments, tooth_compliance};
 use super::quadrature::GaussLegendre;
 use crate::InputError;
 
+/// Fewest table points per mesh period: the mean mesh stiffness of a coarser table is not within
+/// 1 % of the converged one. The error of the mean against a 4096-point table falls about as
+/// 44 % / N and scatters with N (docs/model.md section 3.4): below 1 % from N = 48 on, 0.7 % at
+/// most from N = 64 on (tests/gear_tvms.rs). 7 points moved the mean by 6 %.
+pub const MIN_POINTS_PER_MESH: usize = 64;
+
 /// Largest table (z1 x points_per_mesh points, 8 bytes each).
 pub const MAX_TABLE_POINTS: u64 = 10_000_000;
 
@@ -38,14 +44,14 @@ pub const MAX_TABLE_POINTS: u64 = 10_000_000;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct TableParams {
-    /// Table points per mesh period, in [4, 100000]. Default 256.
+    /// Table points per mesh period, in [[`MIN_POINTS_PER_MESH`] = 64, 100000]. Default 256.
     pub points_per_mesh: usize,
     /// Strips across the face width for the crack, in [1, 10000]. Default 40.
     pub slices: usize,
     /// Gauss–Legendre nodes per integration cell, in [1, 64]. The involute is cut into cells no
     /// wider than the table step (the angle between neighbouring contact points) and at the
     /// crack's section change. Default 4 (doubling it changes the mean by about 1e-13 relative at 256 points per mesh,
-    /// 1e-11 at 8; see the tests).
+    /// about 2e-13 at 64; see the tests).
     pub quadrature_points: usize,
 }
 
@@ -63,7 +69,12 @@ impl TableParams {
     /// Checks the ranges documented on the fields.
     pub fn validate(&self) -> Result<(), InputError> {
         for (field, v, lo, hi) in [
-            ("table.points_per_mesh", self.points_per_mesh, 4, 100_000),
+            (
+                "table.points_per_mesh",
+                self.points_per_mesh,
+                MIN_POINTS_PER_MESH,
+                100_000,
+            ),
             ("table.slices", self.slices, 1, 10_000),
             ("table.quadrature_points", self.quadrature_points, 1, 64),
         ] {

@@ -49,7 +49,7 @@ LT_INPUTS = {
     ]
 }
 # Parameters set before Initialization Mode (a small TVMS table keeps the test fast).
-GT_START = {"table.points_per_mesh": 32, "table.slices": 4, "crack.depth": 0.005}
+GT_START = {"table.points_per_mesh": 64, "table.slices": 4, "crack.depth": 0.005}
 
 
 class Slave:

@@ -488,7 +488,7 @@ mod tests {
 
     fn small() -> GearTransmission {
         let mut m = GearTransmission::new();
-        m.set_integer(VR_POINTS_PER_MESH, 32).unwrap();
+        m.set_integer(VR_POINTS_PER_MESH, 64).unwrap();
         m.set_integer(VR_SLICES, 4).unwrap();
         m
     }

@@ -13,7 +13,7 @@ use crate::InputError;
 use crate::fmi::parameter::{self, Parameter};
 use crate::fmi::variables::{EnumerationItem, EnumerationType};
 use crate::fmus::DEFAULT_INTERNAL_STEP_S;
-use crate::gear::{CrackParams, CrackProfile, GearPairParams, TableParams};
+use crate::gear::{CrackParams, CrackProfile, GearPairParams, MIN_POINTS_PER_MESH, TableParams};
 use crate::{fmu_integer, fmu_real};
 
 /// The Integer parameters as the master set them (checked when initialisation ends).
@@ -167,9 +167,9 @@ pub static PARAMETERS: [Parameter<GearTransmissionParams>; 26] = [
     scale: DegreesToRadians, min: Some(-TAU), max: Some(TAU),
     library: ["drive.line_of_centres_deg"], field: drive.line_of_centres_deg,
     text: "Angle of the line of centres from +x towards +z (0: motor ahead of the axle, level)" },
-    fmu_integer! { name: "table.points_per_mesh", vr: VR_POINTS_PER_MESH, min: Some(4.0),
+    fmu_integer! { name: "table.points_per_mesh", vr: VR_POINTS_PER_MESH, min: Some(MIN_POINTS_PER_MESH as f64),
     max: Some(100_000.0), library: [], field: integers.points_per_mesh,
-    text: "TVMS table points per mesh period, in [4, 100000]" },
+    text: "TVMS table points per mesh period, in [64, 100000] (64 keeps the mean within 1 %)" },
     fmu_integer! { name: "table.slices", vr: VR_SLICES, min: Some(1.0), max: Some(10_000.0),
     library: [], field: integers.slices,
     text: "Strips across the face width for the crack, in [1, 10000]" },
