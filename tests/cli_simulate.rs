@@ -385,6 +385,32 @@ fn the_readme_route_gives_the_indicators_of_an_unaliased_record_of_the_same_band
     // or 5 kHz instead of 4.5 kHz gives 137 or 218 for 174 (measured on this run), so the
     // decimator's gradual transition band alone accounts for a few per cent.
     assert!((m8a / m8a_ref - 1.0).abs() < 0.05, "M8A {m8a} vs {m8a_ref}");
+    // The band matched exactly: the 50 kHz record's DFT weighted by the magnitude of the
+    // decimator's own low-pass (its taps for 50 kHz -> 10 kHz, evaluated by their DTFT; zero
+    // phase, as the decimator compensates its delay) and analysed at 50 kHz. What is left between
+    // the two routes is what the decimation itself adds: aliasing, and the ASA's interpolation at
+    // 10 kHz rather than 50 kHz. Issue 14's limit, 2 %, holds for both indicators.
+    let taps = locogear::signal::decimate::design_taps(5).unwrap();
+    let mut matched: Vec<Complex64> = acc.iter().map(|&v| Complex64::new(v, 0.0)).collect();
+    planner.plan_fft_forward(n).process(&mut matched);
+    for (k, c) in matched.iter_mut().enumerate() {
+        let f = k.min(n - k) as f64 / n as f64;
+        *c *= locogear::signal::decimate::magnitude(&taps, f);
+    }
+    planner.plan_fft_inverse(n).process(&mut matched);
+    let band: Vec<f64> = matched.iter().map(|c| c.re / n as f64).collect();
+    let same_band = dir.path().join("same_band.csv");
+    write_three(&same_band, &t, &band, &angle);
+    let (fm4_band, m8a_band) = fm4_m8a(&same_band, &dir.path().join("aband"));
+    eprintln!("same band: FM4 {fm4_band}, M8A {m8a_band}");
+    assert!(
+        (fm4 / fm4_band - 1.0).abs() < 0.02,
+        "FM4 {fm4} vs {fm4_band}"
+    );
+    assert!(
+        (m8a / m8a_band - 1.0).abs() < 0.02,
+        "M8A {m8a} vs {m8a_band}"
+    );
     // Kept every 10th step (the old 5 kHz default), the same record aliases and fails both.
     let every_10th = |x: &[f64]| -> Vec<f64> { x.iter().step_by(10).copied().collect() };
     let aliased = dir.path().join("aliased.csv");
