@@ -469,3 +469,49 @@ fn output_rates_are_honoured_exactly_or_refused() {
     assert_eq!(t.len(), 26);
     assert!((t[25] - 0.01).abs() < 1e-12);
 }
+
+/// Issue 14 item 4: one default output folder convention, `<command>-out` in the working
+/// directory, for every command that writes a folder; stated in each `--help`, and kept by a run
+/// without `--out` (simulate, then analyze of what it wrote).
+#[test]
+fn every_command_writes_to_its_own_command_out_folder_by_default() {
+    for command in ["simulate", "cosim", "analyze", "plot", "study"] {
+        let help = locogear(&[command, "--help"]);
+        let text = String::from_utf8_lossy(&help.stdout);
+        assert!(
+            text.contains(&format!("[default: {command}-out]")),
+            "{command} --help: {text}"
+        );
+    }
+    let cwd = tempfile::tempdir().unwrap();
+    let run = |args: &[&str]| {
+        let r = std::process::Command::new(env!("CARGO_BIN_EXE_locogear"))
+            .args(args)
+            .current_dir(cwd.path())
+            .output()
+            .unwrap();
+        assert!(
+            r.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&r.stderr)
+        );
+    };
+    run(&["simulate", "--duration", "0.4"]);
+    assert!(cwd.path().join("simulate-out/responses.csv").is_file());
+    assert!(cwd.path().join("simulate-out/summary.json").is_file());
+    run(&[
+        "analyze",
+        "--in",
+        "simulate-out/responses.csv",
+        "--channel",
+        "motor[1].acc_z",
+    ]);
+    assert!(cwd.path().join("analyze-out/indicators.json").is_file());
+    let entries: Vec<String> = std::fs::read_dir(cwd.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    let mut entries = entries;
+    entries.sort();
+    assert_eq!(entries, ["analyze-out", "simulate-out"]);
+}
