@@ -27,11 +27,12 @@ use std::path::PathBuf;
 use std::sync::OnceLock;
 
 use locogear::cosim::{
-    COMPARED_CHANNELS, CosimOptions, PointComparison, compare_channels, run_cosim,
+    COMPARED_CHANNELS, CosimControl, CosimOptions, PointComparison, compare_channels, run_cosim,
+    run_cosim_into, standalone_same_output,
 };
 use locogear::master::Algorithm;
 use locogear::signal::decimate::Decimator;
-use locogear::simulate::{Channels, Scenario, run_scenario};
+use locogear::simulate::{ChannelSink, Channels, Scenario, main_channel_stats, run_scenario};
 
 /// Simulated time of the RMS tests (s): long enough for the crack to pass the mesh many times
 /// (the pinion turns about 30 times a second at 100 km/h).
@@ -315,4 +316,104 @@ fn a_sample_rate_that_is_not_a_whole_number_of_steps_is_refused() {
         .map(|w| w[1] - w[0])
         .collect();
     assert!(dt.iter().all(|d| (d - 4e-4).abs() < 1e-12), "{dt:?}");
+}
+
+#[test]
+fn a_co_simulation_hands_its_rows_over_as_it_runs() {
+    // Bounded memory (issue 12 item 3): run_cosim_into hands every decimated row to the sink
+    // while the run goes, each within the decimator's delay of its communication point, so
+    // nothing of the run piles up in the master or in the output path; a co-simulation that held
+    // its responses until the end would have handed over no row at the first progress reports.
+    // The rows and the summary statistics are those of the run held in memory, bit for bit.
+    use std::cell::Cell;
+    use std::rc::Rc;
+    struct Counting {
+        rows: Rc<Cell<usize>>,
+        kept: Channels,
+    }
+    impl ChannelSink for Counting {
+        fn push(&mut self, t: f64, row: &[f64]) -> std::io::Result<()> {
+            self.rows.set(self.rows.get() + 1);
+            self.kept.push_row(t, row);
+            Ok(())
+        }
+    }
+    let options = CosimOptions {
+        ssp: ssp(),
+        step_s: 2e-5,
+        algorithm: Algorithm::default(),
+        stop_s: 0.02,
+        crack_depth_mm: Some(CRACK_MM),
+        sample_rate_hz: 5_000.0,
+        scenario: Scenario::default(),
+    };
+    let (steps, factor) = (1000usize, 10usize);
+    let delay = Decimator::new(factor, 1).unwrap().delay();
+    let rows = Rc::new(Cell::new(0));
+    let mut sink = Counting {
+        rows: Rc::clone(&rows),
+        kept: Channels::with_capacity(0),
+    };
+    let mut behind = Vec::new();
+    let mut progress = |f: f64| {
+        // After step n the points t_0..t_{n-1} have gone through the decimator (t_n goes next):
+        // output k needs input k M + D.
+        let n = (f * steps as f64).round() as usize;
+        let due = if n > delay {
+            (n - 1 - delay) / factor + 1
+        } else {
+            0
+        };
+        behind.push((n, due, rows.get()));
+    };
+    let run = run_cosim_into(&options, &CosimControl::default(), &mut progress, &mut sink).unwrap();
+    assert_eq!(behind.len(), steps);
+    for &(n, due, handed) in &behind {
+        assert!(
+            handed >= due,
+            "after {n} steps {handed} rows handed over, {due} due"
+        );
+    }
+    // 0.02 s at 5 kHz: t = 0 and 100 samples.
+    assert_eq!(rows.get(), 101);
+    let held = run_cosim(&options, &mut |_| {}).unwrap();
+    assert_eq!(sink.kept.names, held.channels.names);
+    let bits = |c: &Channels| -> Vec<u64> {
+        c.time_s
+            .iter()
+            .chain(c.data.iter().flatten())
+            .map(|x| x.to_bits())
+            .collect()
+    };
+    assert_eq!(bits(&sink.kept), bits(&held.channels));
+    assert_eq!(run.summary.channels, held.summary.channels);
+    assert_eq!(run.summary.channels, main_channel_stats(&held.channels));
+}
+
+#[test]
+fn the_library_output_path_of_a_comparison_is_this_file_s() {
+    // locogear cosim --compare and bench cosim compare through cosim::SameOutput
+    // (standalone_same_output for the standalone side): the same rows, bit for bit, as
+    // through_the_same_output above, at a communication step of 4 internal steps.
+    let stop = 0.1;
+    let internal = Scenario::default().step_s;
+    let mut scenario = Scenario {
+        duration_s: stop,
+        ..Scenario::default()
+    };
+    scenario.crack.depth_mm = CRACK_MM;
+    let (library, _) =
+        standalone_same_output(&scenario, 4.0 * internal, 5, &COMPARED_CHANNELS).unwrap();
+    let here = through_the_same_output(&standalone(stop, 1.0 / internal), 4, 5);
+    assert_eq!(library.names, COMPARED_CHANNELS);
+    // 0.1 s at 2.5 kHz: t = 0 and 250 samples.
+    assert_eq!(library.time_s.len(), 251);
+    assert_eq!(library.time_s, here.time_s);
+    for name in COMPARED_CHANNELS {
+        let (a, b) = (library.get(name).unwrap(), here.get(name).unwrap());
+        assert!(
+            a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits()),
+            "{name}"
+        );
+    }
 }

@@ -198,3 +198,44 @@ fn configuration_errors_are_named() {
         .to_string();
     assert!(err.contains("step_s"), "{err}");
 }
+
+#[test]
+fn a_drained_recording_stays_one_point_long_and_streams_the_same_rows() {
+    // Bounded memory (issue 12 item 3): draining after every step hands over exactly the points
+    // a run held in memory records, in order and bit for bit, while the master's recording never
+    // holds more than the one point just recorded, whatever the number of steps. A master that
+    // kept its points would fail the length check.
+    let config = {
+        let mut c = RunConfig::new(4.0, 0.01, Algorithm::Jacobi);
+        c.record_every = 3;
+        c
+    };
+    let held = system(&PAIR, true).run(&config).unwrap().recording;
+    let mut sim = system(&PAIR, true).start(&config).unwrap();
+    let mut streamed: Vec<(f64, Vec<f64>)> = Vec::new();
+    let mut row = Vec::new();
+    let mut longest = 0;
+    loop {
+        longest = longest.max(sim.recording().time_s.len());
+        sim.drain_recording(&mut row, |t, values| {
+            streamed.push((t, values.to_vec()));
+            Ok::<(), ()>(())
+        })
+        .unwrap();
+        assert!(sim.recording().time_s.is_empty());
+        assert!(sim.recording().channels.iter().all(|c| c.values.is_empty()));
+        if !sim.step().unwrap() {
+            break;
+        }
+    }
+    assert_eq!(longest, 1, "the recording held more than one point");
+    // 400 steps, every third point recorded, plus t = 0 and the stop time.
+    assert_eq!(held.time_s.len(), 1 + 133 + 1);
+    assert_eq!(streamed.len(), held.time_s.len());
+    for (n, (t, values)) in streamed.iter().enumerate() {
+        assert_eq!(t.to_bits(), held.time_s[n].to_bits());
+        for (c, x) in held.channels.iter().zip(values) {
+            assert_eq!(x.to_bits(), c.values[n].to_bits(), "{} at t = {t}", c.var);
+        }
+    }
+}

@@ -12,14 +12,15 @@ use indicatif::{ProgressBar, ProgressStyle};
 use crate::cli::BadInput;
 use crate::cli::interrupt::Interrupt;
 use crate::cli::limits::UnpackArgs;
-use crate::cli::simulate::write_channels_csv;
+use crate::cli::simulate::LazyCsv;
 use locogear::cosim::locomotive_ssp::{GEAR_FMU, LOCOMOTIVE_FMU};
 use locogear::cosim::{
-    ComponentIo, CosimControl, CosimError, CosimOptions, SystemRunOptions, run_cosim_recording_io,
-    run_cosim_with,
+    COMPARED_CHANNELS, ComponentIo, CosimControl, CosimError, CosimOptions, CosimRun, SameOutput,
+    SystemRunOptions, run_cosim_into_with_points, run_cosim_recording_io,
 };
 use locogear::master::{Algorithm, Value};
 use locogear::simulate::channels::push_number;
+use locogear::simulate::{ChannelSink, Channels, DiscardChannels};
 
 /// The system package in the repository, written by tools/build-fmus.
 const SYSTEM_SSP: &str = "systems/locomotive.ssp";
@@ -276,6 +277,19 @@ fn write_component_io(dir: &Path, all: &[ComponentIo]) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// Every row of `c` (all the channels, in memory anyway: a replay run) into `sink`, then
+/// finishes it.
+fn push_channels(c: &Channels, sink: &mut dyn ChannelSink) -> Result<(), CosimError> {
+    let failed = |e: std::io::Error| CosimError::Output(e.to_string());
+    let mut row = Vec::with_capacity(c.data.len());
+    for (i, &t) in c.time_s.iter().enumerate() {
+        row.clear();
+        row.extend(c.data.iter().map(|column| column[i]));
+        sink.push(t, &row).map_err(failed)?;
+    }
+    sink.finish().map_err(failed)
+}
+
 /// Unwraps the errors the CLI classifies (bad input, refused packages, a signal) so that they
 /// head the chain.
 fn cosim_error(e: CosimError, interrupt: &Interrupt) -> anyhow::Error {
@@ -492,12 +506,54 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         unpack: args.unpack.budget(),
         cancelled: &cancelled,
     };
+    // responses.csv is streamed as the run produces it (made at the first row, removed if the run
+    // fails): the memory does not grow with the duration. --compare also keeps the compared
+    // channels' values at the communication points, through the output path the standalone run
+    // gets too (cosim::SameOutput), so that e compares the solvers, not two grids or filters.
+    let path = args.out.join("responses.csv");
+    let mut csv = LazyCsv::new(path.clone(), columns);
+    let mut compared_points = if args.compare {
+        locogear::cosim::internal_steps_per(options.step_s, &options.scenario)?;
+        let factor = locogear::simulate::scenario::decimation_factor(
+            "cosim.sample_rate_hz",
+            options.sample_rate_hz,
+            options.step_s,
+        )?;
+        Some(SameOutput::new(&COMPARED_CHANNELS, 1, factor)?)
+    } else {
+        None
+    };
     let result = match &args.record_fmu_io {
-        None => run_cosim_with(&options, &control, &mut progress).map(|r| (r, Vec::new())),
-        Some(_) => run_cosim_recording_io(&options, &control, &mut progress),
+        None => {
+            let mut discard = DiscardChannels;
+            let points: &mut dyn ChannelSink = match &mut compared_points {
+                Some(p) => p,
+                None => &mut discard,
+            };
+            run_cosim_into_with_points(&options, &control, &mut progress, &mut csv, points)
+                .map(|r| (r, Vec::new()))
+        }
+        // The replay's run is recorded at every communication point (1 / step): its channels
+        // are the points, already in memory.
+        Some(_) => run_cosim_recording_io(&options, &control, &mut progress).and_then(|(r, io)| {
+            push_channels(&r.channels, &mut csv)?;
+            if let Some(p) = &mut compared_points {
+                push_channels(&r.channels, p)?;
+            }
+            let run = CosimRun {
+                timings: r.timings,
+                summary: r.summary,
+                scenario: r.scenario,
+            };
+            Ok((run, io))
+        }),
     }
     .map_err(|e| cosim_error(e, &interrupt));
     bar.finish_and_clear();
+    if result.is_err() && csv.created() {
+        drop(csv);
+        let _ = std::fs::remove_file(&path);
+    }
     let (result, io) = result?;
     drop(system);
     interrupt.check()?;
@@ -506,21 +562,22 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("cannot create {}", args.out.display()))?;
-    write_channels_csv(
-        &args.out.join("responses.csv"),
-        &result.channels.select(&columns),
-    )?;
     // The same shape as `locogear simulate`'s summary.json: the scenario, then the run.
     let mut summary = serde_json::json!({
         "scenario": result.scenario,
         "run": result.summary,
     });
-    if args.compare {
-        let standalone = locogear::simulate::run_scenario(&result.scenario, &mut |_| {})?;
+    if let Some(points) = compared_points {
+        let (standalone, _) = locogear::cosim::standalone_same_output(
+            &result.scenario,
+            options.step_s,
+            points.decimator_factor(),
+            &COMPARED_CHANNELS,
+        )?;
         let compared = locogear::cosim::compare_channels(
-            &result.channels,
-            &standalone.channels,
-            &locogear::cosim::COMPARED_CHANNELS,
+            &points.channels,
+            &standalone,
+            &COMPARED_CHANNELS,
             0.5 * stop_s,
         )?;
         for c in &compared {

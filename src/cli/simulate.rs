@@ -1,14 +1,12 @@
 //! `locogear simulate`: the monolithic locomotive-track run of a scenario, to CSV and JSON.
 
 use std::io::IsTerminal;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
 use locogear::simulate::channels::SelectedChannels;
-use locogear::simulate::{
-    ChannelSink, Channels, CsvChannelWriter, Scenario, SimError, run_scenario_into,
-};
+use locogear::simulate::{ChannelSink, CsvChannelWriter, Scenario, SimError, run_scenario_into};
 
 use super::BadInput;
 
@@ -133,11 +131,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     // The folder and the file are made at the first row (bad input writes nothing) and the file is
     // removed if the run fails.
     let path = args.out.join("responses.csv");
-    let mut sink = LazyCsv {
-        path: path.clone(),
-        columns,
-        writer: None,
-    };
+    let mut sink = LazyCsv::new(path.clone(), columns);
     let result = run_scenario_into(
         &s,
         &mut |f| {
@@ -150,7 +144,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     )
     .map_err(sim_error);
     bar.finish_and_clear();
-    if result.is_err() && sink.writer.is_some() {
+    if result.is_err() && sink.created() {
         drop(sink);
         let _ = std::fs::remove_file(&path);
     }
@@ -173,11 +167,27 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// A `responses.csv` of the channels `columns`, created at the first row.
-struct LazyCsv {
+/// A `responses.csv` of the channels `columns`, created at the first row (shared with `cosim`).
+pub(crate) struct LazyCsv {
     path: PathBuf,
     columns: Vec<usize>,
     writer: Option<SelectedChannels<CsvChannelWriter<std::fs::File>>>,
+}
+
+impl LazyCsv {
+    /// Nothing is written until the first row.
+    pub(crate) fn new(path: PathBuf, columns: Vec<usize>) -> Self {
+        Self {
+            path,
+            columns,
+            writer: None,
+        }
+    }
+
+    /// Whether the file was created.
+    pub(crate) fn created(&self) -> bool {
+        self.writer.is_some()
+    }
 }
 
 impl ChannelSink for LazyCsv {
@@ -207,20 +217,4 @@ impl ChannelSink for LazyCsv {
             None => Ok(()),
         }
     }
-}
-
-/// `time [s]` then every channel as `name [unit]`, one row per sample (shared with `cosim`, so both
-/// solvers write the same columns).
-pub fn write_channels_csv(path: &Path, c: &Channels) -> anyhow::Result<()> {
-    let file =
-        std::fs::File::create(path).with_context(|| format!("cannot write {}", path.display()))?;
-    let mut w = CsvChannelWriter::new(file, &c.names, &c.units)?;
-    let mut row = Vec::with_capacity(c.data.len());
-    for (i, &t) in c.time_s.iter().enumerate() {
-        row.clear();
-        row.extend(c.data.iter().map(|column| column[i]));
-        w.push(t, &row)?;
-    }
-    w.finish()?;
-    Ok(())
 }

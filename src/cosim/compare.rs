@@ -5,7 +5,10 @@
 
 use serde::Serialize;
 
-use crate::simulate::Channels;
+use crate::InputError;
+use crate::signal::decimate::Decimator;
+use crate::simulate::channels::channel_specs;
+use crate::simulate::{ChannelSink, Channels, RunSummary, Scenario, SimError, run_scenario_into};
 
 /// The channels on which the co-simulation is judged (docs/cosimulation.md): motor and axle-box
 /// vertical accelerations of the cracked drive's axle and its mesh force.
@@ -126,6 +129,128 @@ pub fn compare_channels(
         .iter()
         .map(|n| compare_channel(co, reference, n, from_s))
         .collect()
+}
+
+/// The common output path of a point-by-point comparison: a sink for the instantaneous rows of
+/// one solver (every channel of [`channel_specs`], in that order) that keeps every `every`-th row
+/// from the first, only the channels named, and passes them through one [`Decimator`] by
+/// `factor`; the result stays in memory (a few channels at the output rate). Feeding the
+/// co-simulation's communication points (`every` = 1) and the standalone solver's integration
+/// steps (`every` = communication step / internal step) through the same path compares the
+/// solvers, not two sampling grids or two filters (docs/cosimulation.md).
+#[derive(Debug, Clone)]
+pub struct SameOutput {
+    every: usize,
+    seen: usize,
+    columns: Vec<usize>,
+    row: Vec<f64>,
+    decimator: Decimator,
+    finished: bool,
+    /// The decimated rows of the channels named.
+    pub channels: Channels,
+}
+
+impl SameOutput {
+    /// Keeps the channels of [`channel_specs`] named in `names` (in that order), every
+    /// `every`-th row, decimated by `factor` (1..=[`crate::signal::decimate::MAX_FACTOR`]).
+    pub fn new(names: &[&str], every: usize, factor: usize) -> Result<Self, InputError> {
+        InputError::check_positive("compare every", every as f64)?;
+        let specs = channel_specs();
+        let columns: Vec<usize> = (0..specs.len())
+            .filter(|&i| names.contains(&specs[i].0.as_str()))
+            .collect();
+        Ok(Self {
+            every,
+            seen: 0,
+            row: vec![0.0; columns.len()],
+            decimator: Decimator::new(factor, columns.len())?,
+            finished: false,
+            channels: Channels {
+                names: columns.iter().map(|&i| specs[i].0.clone()).collect(),
+                units: columns.iter().map(|&i| specs[i].1).collect(),
+                time_s: Vec::new(),
+                data: vec![Vec::new(); columns.len()],
+            },
+            columns,
+        })
+    }
+}
+
+impl SameOutput {
+    /// The decimation factor of the output path.
+    pub fn decimator_factor(&self) -> usize {
+        self.decimator.factor()
+    }
+}
+
+impl ChannelSink for SameOutput {
+    fn push(&mut self, t: f64, row: &[f64]) -> std::io::Result<()> {
+        let taken = self.seen % self.every == 0;
+        self.seen += 1;
+        if !taken {
+            return Ok(());
+        }
+        for (x, &c) in self.row.iter_mut().zip(&self.columns) {
+            *x = row[c];
+        }
+        let channels = &mut self.channels;
+        self.decimator
+            .push(t, &self.row, &mut |t, y| -> std::io::Result<()> {
+                channels.push_row(t, y);
+                Ok(())
+            })
+    }
+
+    fn finish(&mut self) -> std::io::Result<()> {
+        if std::mem::replace(&mut self.finished, true) {
+            return Ok(());
+        }
+        let channels = &mut self.channels;
+        self.decimator.finish(&mut |t, y| -> std::io::Result<()> {
+            channels.push_row(t, y);
+            Ok(())
+        })
+    }
+}
+
+/// How many internal steps of `scenario` one communication step `step_s` spans (a whole number,
+/// else the two solvers have no common instants to compare).
+pub fn internal_steps_per(step_s: f64, scenario: &Scenario) -> Result<usize, InputError> {
+    let ratio = step_s / scenario.step_s;
+    let whole = ratio.round();
+    if whole < 1.0 || (ratio - whole).abs() > 1e-6 * whole {
+        return Err(InputError::new(
+            "cosim.step_s",
+            step_s,
+            format!(
+                "must be a whole multiple of the standalone solver's step {} s to compare the \
+                 two point by point",
+                scenario.step_s
+            ),
+        ));
+    }
+    Ok(whole as usize)
+}
+
+/// The standalone run of `scenario` through the common output path of a comparison with a
+/// co-simulation at communication step `step_s` whose output is decimated by `factor`: the
+/// integration's instantaneous rows (output at 1 / internal step) at every communication point,
+/// then one [`Decimator`] by `factor` ([`SameOutput`]), on the channels `names`.
+pub fn standalone_same_output(
+    scenario: &Scenario,
+    step_s: f64,
+    factor: usize,
+    names: &[&str],
+) -> Result<(Channels, RunSummary), SimError> {
+    let every = internal_steps_per(step_s, scenario)?;
+    let raw = Scenario {
+        sample_rate_hz: 1.0 / scenario.step_s,
+        ..scenario.clone()
+    };
+    let mut sink = SameOutput::new(names, every, factor)?;
+    let summary = run_scenario_into(&raw, &mut |_| {}, &mut sink)?;
+    sink.finish()?;
+    Ok((sink.channels, summary))
 }
 
 #[cfg(test)]

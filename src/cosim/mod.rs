@@ -7,9 +7,12 @@
 //!   `tools/build-fmus`;
 //! - [`general`]: runs any `.ssp` (components, connections with unit conversion, parameter
 //!   bindings, start values) and streams the chosen `component.variable` columns;
-//! - [`run`]: runs an `.ssp` at a fixed communication step (Jacobi or Gauss–Seidel) and returns
-//!   the channels of the standalone solver, so that `locogear cosim` and `locogear simulate`
-//!   write the same `responses.csv` columns.
+//! - [`run`]: runs an `.ssp` at a fixed communication step and returns the channels of the
+//!   standalone solver (in memory, or streamed to a `ChannelSink` by [`run_cosim_into`], the
+//!   master's recording drained after every step), so that `locogear cosim` and
+//!   `locogear simulate` write the same `responses.csv` columns;
+//! - [`compare`]: e = rms(co - standalone) / rms(standalone) point by point, both solvers' rows
+//!   through one output path ([`SameOutput`]).
 
 pub mod compare;
 pub mod general;
@@ -17,11 +20,13 @@ pub mod locomotive_ssp;
 pub mod run;
 
 pub use compare::{
-    COMPARED_CHANNELS, CompareError, PointComparison, compare_channel, compare_channels,
+    COMPARED_CHANNELS, CompareError, PointComparison, SameOutput, compare_channel,
+    compare_channels, internal_steps_per, standalone_same_output,
 };
 pub use general::{Column, SystemRunOptions, SystemRunSummary, run_system};
 pub use locomotive_ssp::locomotive_system;
 pub use run::{
-    ComponentIo, CosimControl, CosimError, CosimOptions, CosimResult, CosimSummary,
-    locomotive_view, run_cosim, run_cosim_recording_io, run_cosim_with,
+    ComponentIo, CosimControl, CosimError, CosimOptions, CosimResult, CosimRun, CosimSummary,
+    locomotive_view, run_cosim, run_cosim_into, run_cosim_into_with_points, run_cosim_recording_io,
+    run_cosim_with,
 };

@@ -14,12 +14,16 @@ use crate::InputError;
 use crate::fmus::gear_transmission as gt;
 use crate::master::ssp::SspError;
 use crate::master::{
-    Algorithm, MasterError, Recording, RunConfig, System, Timings, UnpackBudget, Value, VarRef,
+    Algorithm, Channel, MasterError, Recording, RunConfig, System, Timings, UnpackBudget, Value,
+    VarRef,
 };
 use crate::signal::decimate::Decimator;
 use crate::simulate::channels::channel_specs;
 use crate::simulate::scenario::decimation_factor;
-use crate::simulate::{ChannelStats, Channels, Scenario, main_channel_stats, run_track_length_m};
+use crate::simulate::standalone::RunningStats;
+use crate::simulate::{
+    ChannelSink, ChannelStats, Channels, DiscardChannels, Scenario, run_track_length_m,
+};
 use crate::track::TrackModelKind;
 use crate::vehicle::traction::train_resistance_n;
 
@@ -396,60 +400,55 @@ fn component_io(
     Ok(all)
 }
 
-/// The decimated channels of a run and, for the replay, the full recording.
-struct CosimOutput {
-    decimator: Decimator,
-    channels: Channels,
-    full: Option<Recording>,
+/// Timings and figures of a co-simulation whose rows went to a [`ChannelSink`]
+/// ([`run_cosim_into`]).
+#[derive(Debug, Clone)]
+pub struct CosimRun {
+    /// Master and per-component wall times.
+    pub timings: Timings,
+    /// Figures for `summary.json` (the channel statistics computed on the way).
+    pub summary: CosimSummary,
+    /// The scenario the run stands for (as [`CosimResult::scenario`]).
+    pub scenario: Scenario,
 }
 
-impl CosimOutput {
-    /// Streams the points of `part` (a recording moved out of the simulation) through the
-    /// decimator; with `keep` also appends them to the full recording.
-    fn take(&mut self, part: Recording, sources: &[VarRef], keep: bool) -> Result<(), CosimError> {
-        let columns = sources
-            .iter()
-            .map(|var| {
-                part.get(&var.component, &var.variable).ok_or_else(|| {
-                    CosimError::MissingChannel(format!("{}.{}", var.component, var.variable))
-                })
-            })
-            .collect::<Result<Vec<_>, _>>()?;
-        let mut row = vec![0.0; sources.len()];
-        let channels = &mut self.channels;
-        for (i, &t) in part.time_s.iter().enumerate() {
-            for (x, column) in row.iter_mut().zip(&columns) {
-                *x = column[i];
-            }
-            self.decimator
-                .push(t, &row, &mut |t, y| -> Result<(), CosimError> {
-                    channels.push_row(t, y);
-                    Ok(())
-                })?;
-        }
-        if keep {
-            match &mut self.full {
-                None => self.full = Some(part),
-                Some(full) => {
-                    full.time_s.extend_from_slice(&part.time_s);
-                    for (c, p) in full.channels.iter_mut().zip(part.channels) {
-                        c.values.extend(p.values);
-                    }
-                }
-            }
-        }
-        Ok(())
-    }
+/// As [`run_cosim_with`], handing every output row (the channels of [`channel_specs`], decimated
+/// to `options.sample_rate_hz`) to `sink` as the run produces it, e.g. a
+/// [`crate::simulate::CsvChannelWriter`]: the master's recording is drained after every
+/// communication step ([`crate::master::Simulation::drain_recording`]) and the communication
+/// points are not stored, so the memory does not grow with the duration.
+pub fn run_cosim_into(
+    options: &CosimOptions,
+    control: &CosimControl<'_>,
+    progress: &mut dyn FnMut(f64),
+    sink: &mut dyn ChannelSink,
+) -> Result<CosimRun, CosimError> {
+    run_into(
+        options,
+        control,
+        false,
+        progress,
+        sink,
+        &mut DiscardChannels,
+    )
+    .map(|(run, _)| run)
+}
 
-    /// Emits the rows still held by the decimator.
-    fn finish(&mut self) {
-        let channels = &mut self.channels;
-        // Pushing into memory cannot fail.
-        let _ = self.decimator.finish(&mut |t, y| -> Result<(), ()> {
-            channels.push_row(t, y);
-            Ok(())
-        });
-    }
+/// As [`run_cosim_into`], and also every communication point's row, undecimated (the
+/// instantaneous values at t_0..t_N), to `points`: what a point-by-point comparison with the
+/// standalone solver feeds through one common output filter ([`super::compare::SameOutput`]).
+pub fn run_cosim_into_with_points(
+    options: &CosimOptions,
+    control: &CosimControl<'_>,
+    progress: &mut dyn FnMut(f64),
+    sink: &mut dyn ChannelSink,
+    points: &mut dyn ChannelSink,
+) -> Result<CosimRun, CosimError> {
+    run_into(options, control, false, progress, sink, points).map(|(run, _)| run)
+}
+
+fn sink_error(e: std::io::Error) -> CosimError {
+    CosimError::Output(e.to_string())
 }
 
 fn run(
@@ -458,6 +457,32 @@ fn run(
     record_io: bool,
     progress: &mut dyn FnMut(f64),
 ) -> Result<(CosimResult, Vec<ComponentIo>), CosimError> {
+    let mut channels = Channels::with_capacity(0);
+    let (run, io) = run_into(
+        options,
+        control,
+        record_io,
+        progress,
+        &mut channels,
+        &mut DiscardChannels,
+    )?;
+    let result = CosimResult {
+        channels,
+        timings: run.timings,
+        summary: run.summary,
+        scenario: run.scenario,
+    };
+    Ok((result, io))
+}
+
+fn run_into(
+    options: &CosimOptions,
+    control: &CosimControl<'_>,
+    record_io: bool,
+    progress: &mut dyn FnMut(f64),
+    sink: &mut dyn ChannelSink,
+    points: &mut dyn ChannelSink,
+) -> Result<(CosimRun, Vec<ComponentIo>), CosimError> {
     let config = run_config(options)?;
     if let Some(mm) = options.crack_depth_mm {
         InputError::check_non_negative("cosim.crack_depth_mm", mm)?;
@@ -493,50 +518,94 @@ fn run(
             system.record(var).map_err(boxed)?;
         }
     }
-    let mut sim = system.start(&config).map_err(boxed)?;
-    let steps = sim.step_count().max(1) as f64;
-    let mut done = 0.0;
     let factor = decimation_factor(
         "cosim.sample_rate_hz",
         options.sample_rate_hz,
         options.step_s,
     )?;
-    let mut output = CosimOutput {
-        decimator: Decimator::new(factor, sources.len())?,
-        channels: Channels {
-            names: specs.iter().map(|(n, _)| n.clone()).collect(),
-            units: specs.iter().map(|(_, u)| *u).collect(),
-            time_s: Vec::new(),
-            data: vec![Vec::new(); specs.len()],
-        },
-        full: None,
+    let mut decimator = Decimator::new(factor, sources.len())?;
+    let mut sim = system.start(&config).map_err(boxed)?;
+    // Where each channel is in the recorded row.
+    let columns = sources
+        .iter()
+        .map(|var| {
+            sim.recording()
+                .channels
+                .iter()
+                .position(|c| c.var == *var)
+                .ok_or_else(|| {
+                    CosimError::MissingChannel(format!("{}.{}", var.component, var.variable))
+                })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    // The FMU input/output replay needs every point of every exchanged variable (short runs at
+    // 1 / step); otherwise nothing of the run is kept.
+    let mut full = record_io.then(|| Recording {
+        time_s: Vec::new(),
+        channels: sim
+            .recording()
+            .channels
+            .iter()
+            .map(|c| Channel {
+                values: Vec::new(),
+                ..c.clone()
+            })
+            .collect(),
+    });
+    let mut stats = RunningStats::new();
+    let mut row = vec![0.0; sources.len()];
+    // One recorded point: to the replay's recording, to `points` as it is, and through the
+    // decimator to the statistics and `sink`.
+    let mut stream = |t: f64, values: &[f64]| -> std::io::Result<()> {
+        if let Some(full) = &mut full {
+            full.time_s.push(t);
+            for (c, &x) in full.channels.iter_mut().zip(values) {
+                c.values.push(x);
+            }
+        }
+        for (x, &c) in row.iter_mut().zip(&columns) {
+            *x = values[c];
+        }
+        points.push(t, &row)?;
+        decimator.push(t, &row, &mut |t, y| {
+            stats.add(y);
+            sink.push(t, y)
+        })
     };
-    // The recorded points are moved out after every step and streamed through the decimator
-    // (the full recording is kept only for the FMU input/output replay, at 1 / step).
-    let mut finished = false;
-    while !finished {
+    let steps = sim.step_count().max(1) as f64;
+    let mut done = 0.0;
+    let mut drained = Vec::with_capacity(columns.len());
+    loop {
+        // The point just recorded leaves the master at once: its recording holds one point.
+        sim.drain_recording(&mut drained, &mut stream)
+            .map_err(sink_error)?;
         if (control.cancelled)() {
             return Err(CosimError::Cancelled {
                 at_s: done * options.step_s,
             });
         }
-        if sim.step().map_err(boxed)? {
-            done += 1.0;
-            progress(done / steps);
-        } else {
-            finished = true;
+        if !sim.step().map_err(boxed)? {
+            break;
         }
-        output.take(sim.take_recorded(), &sources, record_io)?;
+        done += 1.0;
+        progress(done / steps);
     }
+    sim.drain_recording(&mut drained, &mut stream)
+        .map_err(sink_error)?;
     let result = sim.finish().map_err(boxed)?;
-    output.take(result.recording, &sources, record_io)?;
-    output.finish();
+    decimator
+        .finish(&mut |t, y| {
+            stats.add(y);
+            sink.push(t, y)
+        })
+        .map_err(sink_error)?;
+    sink.finish().map_err(sink_error)?;
+    points.finish().map_err(sink_error)?;
     let wall_s = started.elapsed().as_secs_f64();
-    let io = match &output.full {
+    let io = match &full {
         Some(recording) => component_io(&system, &sources, recording, options.algorithm)?,
         None => Vec::new(),
     };
-    let channels = output.channels;
     let summary = CosimSummary {
         simulated_s: options.stop_s,
         wall_s,
@@ -550,7 +619,7 @@ fn run(
             .map(|c| (c.name.clone(), c.do_step_s))
             .collect(),
         master_share: result.timings.master_share(),
-        channels: main_channel_stats(&channels),
+        channels: stats.stats(),
     };
     let depth_var = VarRef::new(drive_name(1), gt::parameter_name(gt::VR_CRACK_DEPTH));
     let crack_depth_m = system
@@ -569,11 +638,10 @@ fn run(
     };
     // The FMU's crack depth is in m (`crack.depth`), the scenario's in mm.
     scenario.crack.depth_mm = crack_depth_m / gt::to_fmu(gt::VR_CRACK_DEPTH, 1.0);
-    let result = CosimResult {
-        channels,
+    let run = CosimRun {
         timings: result.timings,
         summary,
         scenario,
     };
-    Ok((result, io))
+    Ok((run, io))
 }

@@ -46,7 +46,8 @@ pub fn max_step_variable<M: FmuModel>() -> ResolvedVariable {
 /// be finite (the start values and ranges of the tables are finite, and a NaN input poisons the
 /// model's state for good); the step limit must also be >= 0.
 pub fn refuse_real(v: &Variable, x: f64) -> Option<String> {
-    if v.kind != VarType::Real {
+    if v.kind != VarType::Real || (x.is_finite() && (v.vr != MAX_STEP_VR || x >= 0.0)) {
+        // An accepted value (every input of every step): nothing formatted, nothing allocated.
         return None;
     }
     let unit = v

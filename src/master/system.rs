@@ -183,6 +183,13 @@ impl RunConfig {
 
     /// The communication points t_0 = start, ..., t_N = stop (computed as start + n h, no drift).
     pub fn communication_points(&self) -> Result<Vec<f64>, InputError> {
+        let grid = self.grid()?;
+        Ok((0..=grid.steps).map(|n| grid.point(n)).collect())
+    }
+
+    /// The communication grid, its points computed when asked, not stored (a 600 s run at
+    /// 2e-5 s has 3e7 of them).
+    fn grid(&self) -> Result<Grid, InputError> {
         InputError::check_positive("step_s", self.step_s)?;
         if !self.start_time_s.is_finite() {
             return Err(InputError::new(
@@ -214,11 +221,32 @@ impl RunConfig {
         } else {
             ratio.ceil()
         } as usize;
-        let mut points: Vec<f64> = (0..steps)
-            .map(|n| self.start_time_s + n as f64 * self.step_s)
-            .collect();
-        points.push(self.stop_time_s);
-        Ok(points)
+        Ok(Grid {
+            start_s: self.start_time_s,
+            stop_s: self.stop_time_s,
+            step_s: self.step_s,
+            steps,
+        })
+    }
+}
+
+/// Communication points t_n = start + n h for n < `steps`, t_steps = stop.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Grid {
+    start_s: f64,
+    stop_s: f64,
+    step_s: f64,
+    steps: usize,
+}
+
+impl Grid {
+    /// t_n (the stop time for n >= steps).
+    fn point(&self, n: usize) -> f64 {
+        if n >= self.steps {
+            self.stop_s
+        } else {
+            self.start_s + n as f64 * self.step_s
+        }
     }
 }
 
@@ -358,9 +386,10 @@ impl Recording {
 pub struct ComponentTiming {
     /// Component name.
     pub name: String,
-    /// Sum of fmi2DoStep wall time, s.
+    /// Sum of fmi2DoStep wall time, s: measured on every [`TIMED_EVERY`]-th communication step
+    /// and scaled to all of them (an estimate, see [`TIMED_EVERY`]).
     pub do_step_s: f64,
-    /// Sum of the fmi2Get*/fmi2Set* wall time of the exchange, s.
+    /// Sum of the fmi2Get*/fmi2Set* wall time of the exchange, s (estimated as `do_step_s`).
     pub exchange_s: f64,
     /// Number of fmi2DoStep calls.
     pub steps: usize,
@@ -659,7 +688,7 @@ impl System {
 
     /// Instantiate and initialise every component for `config`.
     pub fn start(&self, config: &RunConfig) -> Result<Simulation, MasterError> {
-        let points = config.communication_points()?;
+        let grid = config.grid()?;
         let started = Instant::now();
         let plan = Plan::new(self)?;
         let mut instances = Vec::with_capacity(self.components.len());
@@ -694,7 +723,7 @@ impl System {
             },
             instances,
             plan,
-            points,
+            grid,
             next: 0,
             config: *config,
             recording: Recording::default(),
@@ -724,7 +753,7 @@ impl System {
             .map(|r| Channel {
                 var: r.var.clone(),
                 unit: r.unit.clone(),
-                values: Vec::with_capacity(sim.points.len()),
+                values: Vec::new(),
             })
             .collect();
         sim.record();
@@ -1008,12 +1037,23 @@ impl Plan {
     }
 }
 
+/// Every how many communication steps the per-component times of [`Timings`] are measured (step
+/// 0 and every `TIMED_EVERY`-th after it); [`Simulation::finish`] scales them to the run. Two
+/// clock readings per FMI call and component (about 60 a step for the locomotive) cost as much as
+/// a small model's exchange.
+pub const TIMED_EVERY: usize = 16;
+
+/// Seconds since `started` (0 for an untimed step, see [`Simulation::clock`]).
+fn since(started: Option<Instant>) -> f64 {
+    started.map_or(0.0, |s| s.elapsed().as_secs_f64())
+}
+
 /// A running system: instances initialised, stepping one communication step at a time.
 #[derive(Debug)]
 pub struct Simulation {
     instances: Vec<FmuInstance>,
     plan: Plan,
-    points: Vec<f64>,
+    grid: Grid,
     next: usize,
     config: RunConfig,
     recording: Recording,
@@ -1025,12 +1065,12 @@ pub struct Simulation {
 impl Simulation {
     /// Current communication point, s.
     pub fn time_s(&self) -> f64 {
-        self.points[self.next]
+        self.grid.point(self.next)
     }
 
     /// Number of communication steps in the run.
     pub fn step_count(&self) -> usize {
-        self.points.len() - 1
+        self.grid.steps
     }
 
     /// The instance called `name` (for extra get/set between steps).
@@ -1063,10 +1103,43 @@ impl Simulation {
         }
     }
 
+    /// A start time when the current step is one of the timed ones (every [`TIMED_EVERY`]-th),
+    /// else None.
+    fn clock(&self) -> Option<Instant> {
+        (self.next % TIMED_EVERY == 0).then(Instant::now)
+    }
+
+    /// Hands every point recorded since the last drain to `push(t, values)` (`values` in the
+    /// order of [`Recording::channels`], gathered into `row`) and forgets them, keeping the
+    /// buffers: a caller that drains after every step streams the run (e.g. to `responses.csv`)
+    /// and the recording never holds more than one point, whatever the duration, without an
+    /// allocation per step ([`Simulation::take_recorded`] moves the buffers out instead). Stops
+    /// at the first error of `push` (the points not yet handed over are dropped too).
+    pub fn drain_recording<E>(
+        &mut self,
+        row: &mut Vec<f64>,
+        mut push: impl FnMut(f64, &[f64]) -> Result<(), E>,
+    ) -> Result<(), E> {
+        let mut result = Ok(());
+        for (i, &t) in self.recording.time_s.iter().enumerate() {
+            row.clear();
+            row.extend(self.recording.channels.iter().map(|c| c.values[i]));
+            result = push(t, row);
+            if result.is_err() {
+                break;
+            }
+        }
+        self.recording.time_s.clear();
+        for channel in &mut self.recording.channels {
+            channel.values.clear();
+        }
+        result
+    }
+
     /// Reads the outputs of component `index`: all of them when `all`, else only those that feed
     /// connections (the recorded-only ones are not needed between recorded points).
     fn read_outputs(&mut self, index: usize, all: bool) -> Result<(), FmuError> {
-        let started = Instant::now();
+        let started = self.clock();
         let reads = &mut self.plan.reads[index];
         let instance = &mut self.instances[index];
         let n = if all {
@@ -1086,12 +1159,12 @@ impl Simulation {
         if !reads.string_vrs.is_empty() {
             reads.strings = instance.get_string(&reads.string_vrs)?;
         }
-        self.timings.components[index].exchange_s += started.elapsed().as_secs_f64();
+        self.timings.components[index].exchange_s += since(started);
         Ok(())
     }
 
     fn write_inputs(&mut self, index: usize) -> Result<(), FmuError> {
-        let started = Instant::now();
+        let started = self.clock();
         let (reads, writes) = (&self.plan.reads, &mut self.plan.writes[index]);
         for (value, slot) in writes.reals.iter_mut().zip(&writes.real_sources) {
             *value = reads[slot.component].reals[slot.index];
@@ -1123,21 +1196,21 @@ impl Simulation {
                 .collect();
             instance.set_string(&writes.string_vrs, &strings)?;
         }
-        self.timings.components[index].exchange_s += started.elapsed().as_secs_f64();
+        self.timings.components[index].exchange_s += since(started);
         Ok(())
     }
 
     fn do_step(&mut self, index: usize, t: f64, h: f64) -> Result<(), FmuError> {
-        let started = Instant::now();
+        let started = self.clock();
         self.instances[index].do_step(t, h)?;
         let timing = &mut self.timings.components[index];
-        timing.do_step_s += started.elapsed().as_secs_f64();
+        timing.do_step_s += since(started);
         timing.steps += 1;
         Ok(())
     }
 
     fn record(&mut self) {
-        self.recording.time_s.push(self.points[self.next]);
+        self.recording.time_s.push(self.grid.point(self.next));
         for (channel, recorded) in self.recording.channels.iter_mut().zip(&self.plan.recorded) {
             let reads = &self.plan.reads[recorded.slot.component];
             let i = recorded.slot.index;
@@ -1152,18 +1225,18 @@ impl Simulation {
 
     /// Advance one communication step; `Ok(false)` once the stop time is reached.
     pub fn step(&mut self) -> Result<bool, MasterError> {
-        if self.next + 1 >= self.points.len() {
+        if self.next >= self.grid.steps {
             return Ok(false);
         }
         let started = Instant::now();
-        let t = self.points[self.next];
-        let h = self.points[self.next + 1] - t;
+        let t = self.grid.point(self.next);
+        let h = self.grid.point(self.next + 1) - t;
         let at = |source| MasterError::Step {
             time_s: t,
             source: Box::new(source),
         };
         let count = self.instances.len();
-        let recorded = self.next + 2 == self.points.len()
+        let recorded = self.next + 1 == self.grid.steps
             || (self.next + 1) % self.config.record_every.max(1) == 0;
         match self.config.algorithm {
             Algorithm::Jacobi => {
@@ -1199,6 +1272,17 @@ impl Simulation {
     pub fn finish(mut self) -> Result<RunResult, MasterError> {
         for instance in &mut self.instances {
             instance.terminate()?;
+        }
+        // The component times were measured on steps 0, TIMED_EVERY, 2 TIMED_EVERY, ...: scaled
+        // to all the steps done.
+        let done = self.next;
+        let timed = done.div_ceil(TIMED_EVERY);
+        if timed > 0 {
+            let scale = done as f64 / timed as f64;
+            for c in &mut self.timings.components {
+                c.do_step_s *= scale;
+                c.exchange_s *= scale;
+            }
         }
         let spent: f64 = self
             .timings
@@ -1509,7 +1593,7 @@ impl Simulation {
             let index = ip.leaders[l].index;
             self.do_step(index, t, h)?;
             self.read_outputs(index, false)?;
-            let started = Instant::now();
+            let started = self.clock();
             let leader = &mut ip.leaders[l];
             let instance = &mut self.instances[index];
             if !leader.output_vrs.is_empty() {
@@ -1520,11 +1604,11 @@ impl Simulation {
                     &mut leader.derivatives,
                 )?;
             }
-            self.timings.components[index].exchange_s += started.elapsed().as_secs_f64();
+            self.timings.components[index].exchange_s += since(started);
         }
         for f in 0..ip.followers.len() {
             let index = ip.followers[f].index;
-            let started = Instant::now();
+            let started = self.clock();
             let Interpolation {
                 leaders,
                 followers,
@@ -1565,7 +1649,7 @@ impl Simulation {
             } else {
                 instance.set_real(&follower.value_vrs, &follower.values)?;
             }
-            self.timings.components[index].exchange_s += started.elapsed().as_secs_f64();
+            self.timings.components[index].exchange_s += since(started);
         }
         for i in 0..count {
             if !is_leader(i, ip) {
@@ -1596,19 +1680,19 @@ impl Simulation {
     /// The followers' output derivatives at the current point into the leaders' inputs.
     fn feed_leaders(&mut self, ip: &mut Interpolation) -> Result<(), FmuError> {
         for feed in &mut ip.feeds {
-            let started = Instant::now();
+            let started = self.clock();
             self.instances[feed.index].get_real_output_derivatives(
                 &feed.request_vrs,
                 &feed.orders,
                 &mut feed.derivatives,
             )?;
-            self.timings.components[feed.index].exchange_s += started.elapsed().as_secs_f64();
+            self.timings.components[feed.index].exchange_s += since(started);
         }
         for leader in &mut ip.leaders {
             if leader.fed.is_empty() {
                 continue;
             }
-            let started = Instant::now();
+            let started = self.clock();
             let mut j = 0;
             for &(_, f, output, scale) in &leader.fed {
                 let feed = &ip.feeds[f];
@@ -1625,7 +1709,7 @@ impl Simulation {
                 &leader.fed_orders,
                 &leader.fed_values,
             )?;
-            self.timings.components[leader.index].exchange_s += started.elapsed().as_secs_f64();
+            self.timings.components[leader.index].exchange_s += since(started);
         }
         ip.fed = true;
         Ok(())

@@ -408,8 +408,9 @@ pub fn run_locomotive<T: TrackModel, K: MeshStiffness>(
 }
 
 /// Running maxima, sums and sums of squares of the main channels ([`main_channel_stats`]):
-/// the same numbers, summed in the same order, without keeping the samples.
-struct RunningStats {
+/// the same numbers, summed in the same order, without keeping the samples (shared with the
+/// co-simulation's output, [`crate::cosim::run_cosim_into`]).
+pub(crate) struct RunningStats {
     /// `(channel index, name, unit)` of the main channels.
     main: Vec<(usize, String, &'static str)>,
     max_abs: Vec<f64>,
@@ -419,7 +420,8 @@ struct RunningStats {
 }
 
 impl RunningStats {
-    fn new() -> Self {
+    /// No rows yet.
+    pub(crate) fn new() -> Self {
         let main: Vec<_> = super::channels::channel_specs()
             .into_iter()
             .enumerate()
@@ -436,7 +438,8 @@ impl RunningStats {
         }
     }
 
-    fn add(&mut self, row: &[f64]) {
+    /// Adds one row in [`super::channels::channel_specs`] order.
+    pub(crate) fn add(&mut self, row: &[f64]) {
         for (j, (i, _, _)) in self.main.iter().enumerate() {
             let x = row[*i];
             self.max_abs[j] = self.max_abs[j].max(x.abs());
@@ -446,7 +449,8 @@ impl RunningStats {
         self.count += 1;
     }
 
-    fn stats(self) -> Vec<ChannelStats> {
+    /// The statistics of the rows added, as [`main_channel_stats`] of them.
+    pub(crate) fn stats(self) -> Vec<ChannelStats> {
         let len = self.count.max(1) as f64;
         self.main
             .into_iter()

@@ -100,8 +100,11 @@ pub fn run_case(
         cracked_tooth_engagement: table.cracked_tooth_engagement(),
         mesh_period_rad: table.mesh_period_rad(),
     };
+    // Only what the indicators (and --keep-responses) use stays in memory: the study channels
+    // and the tachometer.
+    let keep = super::solver::kept_columns(&wanted_channels(cfg));
     let run = solver
-        .run(&scenario, progress)
+        .run(&scenario, &keep, progress)
         .map_err(|e| e.in_case(case.index))?;
     if let Some(dir) = &cfg.keep_responses {
         keep_responses(cfg, case.index, &run.channels, dir)?;
@@ -121,6 +124,15 @@ pub fn run_case(
     })
 }
 
+/// The channels a case analyses: the study channels and the tachometer.
+fn wanted_channels(cfg: &StudyConfig) -> Vec<String> {
+    let mut wanted: Vec<String> = cfg.channels.clone();
+    if !wanted.iter().any(|c| c == TACHOMETER_CHANNEL) {
+        wanted.push(TACHOMETER_CHANNEL.to_string());
+    }
+    wanted
+}
+
 /// Writes `dir/case_<case>/responses.csv`: the study channels and the tachometer of `run`
 /// ([`StudyConfig::keep_responses`]).
 fn keep_responses(
@@ -135,11 +147,7 @@ fn keep_responses(
         path: path.display().to_string(),
         source,
     };
-    let mut wanted: Vec<String> = cfg.channels.clone();
-    if !wanted.iter().any(|c| c == TACHOMETER_CHANNEL) {
-        wanted.push(TACHOMETER_CHANNEL.to_string());
-    }
-    let columns = crate::simulate::channels::select_channels(&run.names, &wanted)?;
+    let columns = crate::simulate::channels::select_channels(&run.names, &wanted_channels(cfg))?;
     let kept = run.select(&columns);
     if let Some(parent) = path.parent() {
         std::fs::create_dir_all(parent).map_err(err)?;

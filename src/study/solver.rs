@@ -6,13 +6,14 @@ use std::str::FromStr;
 use serde::{Deserialize, Serialize};
 
 use super::StudyError;
-use crate::simulate::{RunResult, RunSummary, Scenario, run_scenario};
+use crate::simulate::channels::{SelectedChannels, channel_specs, select_channels};
+use crate::simulate::{Channels, RunResult, RunSummary, Scenario, run_scenario_into};
 
 /// The solver of the study's runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Solver {
-    /// The monolithic locomotive-track model ([`run_scenario`]).
+    /// The monolithic locomotive-track model ([`crate::simulate::run_scenario`]).
     #[default]
     Standalone,
     /// The FMU co-simulation (LocomotiveTrack + four GearTransmission FMUs of
@@ -41,12 +42,42 @@ impl std::fmt::Display for Solver {
     }
 }
 
+/// The columns (indices into [`channel_specs`], in that order) that `names` select: channel
+/// names, their aliases or globs ([`select_channels`]). A name that selects nothing adds nothing
+/// (the analysis then says which channel is missing, as it would of a full run).
+pub fn kept_columns(names: &[String]) -> Vec<usize> {
+    let all: Vec<String> = channel_specs().into_iter().map(|(n, _)| n).collect();
+    let mut keep = vec![false; all.len()];
+    for name in names {
+        if let Ok(columns) = select_channels(&all, std::slice::from_ref(name)) {
+            for c in columns {
+                keep[c] = true;
+            }
+        }
+    }
+    (0..all.len()).filter(|&c| keep[c]).collect()
+}
+
+/// Empty channels of the columns `keep` of [`channel_specs`], in that order.
+fn kept_channels(keep: &[usize]) -> Channels {
+    let specs = channel_specs();
+    Channels {
+        names: keep.iter().map(|&c| specs[c].0.clone()).collect(),
+        units: keep.iter().map(|&c| specs[c].1).collect(),
+        time_s: Vec::new(),
+        data: vec![Vec::new(); keep.len()],
+    }
+}
+
 /// Runs one scenario to its channels. `progress` receives the completed fraction (0 to 1).
 pub trait CaseSolver: Sync {
-    /// Simulates `scenario`.
+    /// Simulates `scenario`, keeping in memory only the columns `keep` of [`channel_specs`]
+    /// ([`kept_columns`]: what the indicators analyse); the other channels are computed and
+    /// dropped row by row, so a long case holds a few columns, not every channel.
     fn run(
         &self,
         scenario: &Scenario,
+        keep: &[usize],
         progress: &mut dyn FnMut(f64),
     ) -> Result<RunResult, StudyError>;
 }
@@ -59,9 +90,15 @@ impl CaseSolver for StandaloneSolver {
     fn run(
         &self,
         scenario: &Scenario,
+        keep: &[usize],
         progress: &mut dyn FnMut(f64),
     ) -> Result<RunResult, StudyError> {
-        Ok(run_scenario(scenario, progress)?)
+        let mut sink = SelectedChannels::new(kept_channels(keep), keep.to_vec());
+        let summary = run_scenario_into(scenario, progress, &mut sink)?;
+        Ok(RunResult {
+            channels: sink.inner,
+            summary,
+        })
     }
 }
 
@@ -79,6 +116,7 @@ impl CaseSolver for CosimSolver {
     fn run(
         &self,
         scenario: &Scenario,
+        keep: &[usize],
         progress: &mut dyn FnMut(f64),
     ) -> Result<RunResult, StudyError> {
         let options = crate::cosim::CosimOptions {
@@ -90,7 +128,14 @@ impl CaseSolver for CosimSolver {
             sample_rate_hz: scenario.sample_rate_hz,
             scenario: scenario.clone(),
         };
-        let r = crate::cosim::run_cosim(&options, progress).map_err(|e| {
+        let mut sink = SelectedChannels::new(kept_channels(keep), keep.to_vec());
+        let r = crate::cosim::run_cosim_into(
+            &options,
+            &crate::cosim::CosimControl::default(),
+            progress,
+            &mut sink,
+        )
+        .map_err(|e| {
             StudyError::SolverUnavailable(format!(
                 "cosim solver: {}",
                 crate::error::chain_message(&e)
@@ -106,7 +151,7 @@ impl CaseSolver for CosimSolver {
             ..RunSummary::default()
         };
         Ok(RunResult {
-            channels: r.channels,
+            channels: sink.inner,
             summary,
         })
     }

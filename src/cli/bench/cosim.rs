@@ -4,15 +4,22 @@
 //!
 //! Accuracy is point by point, e = rms(co - standalone) / rms(standalone) over the last half of
 //! the run on [`COMPARED_CHANNELS`] (docs/cosimulation.md), printed beside the RMS difference.
+//! Both solvers go through the same output path ([`SameOutput`], as tests/cosim.rs): their
+//! instantaneous values at the communication points, then one decimator to the output rate, so
+//! that e holds no difference of sampling grid or filter.
 //! Goal (issue 17): e < 1 % on the three channels at the internal step and at 4 times it, the
 //! whole co-simulation within 1.3 times the standalone wall time (stretch: 0.1 %, 1.05 times).
 
 use std::path::Path;
 use std::time::Instant;
 
-use locogear::cosim::{COMPARED_CHANNELS, CosimOptions, compare_channels, run_cosim};
+use locogear::cosim::{
+    COMPARED_CHANNELS, CosimControl, CosimOptions, SameOutput, compare_channels,
+    run_cosim_into_with_points, standalone_same_output,
+};
 use locogear::master::Algorithm;
-use locogear::simulate::{Scenario, run_scenario};
+use locogear::simulate::scenario::decimation_factor;
+use locogear::simulate::{Channels, DiscardChannels, Scenario};
 
 use crate::cli::BadInput;
 
@@ -38,12 +45,10 @@ pub fn run(
         ..Scenario::default()
     };
     scenario.crack.depth_mm = crack_depth_mm;
-    let t0 = Instant::now();
-    let standalone = run_scenario(&scenario, &mut |_| {})?;
-    let standalone_s = t0.elapsed().as_secs_f64();
     println!(
         "bench cosim: default scenario, {duration_s} s simulated, internal step {} s, crack \
-         {crack_depth_mm} mm on drive 1, output at {sample_hz} Hz on both sides",
+         {crack_depth_mm} mm on drive 1, output at {sample_hz} Hz on both sides (the values at \
+         the communication points through one decimator)",
         scenario.step_s
     );
     println!(
@@ -51,10 +56,8 @@ pub fn run(
          RMS(standalone)| / RMS(standalone)",
         0.5 * duration_s
     );
-    println!(
-        "  standalone: {standalone_s:.3} s wall (time loop {:.3} s, RTF {:.2})",
-        standalone.summary.wall_s, standalone.summary.real_time_factor
-    );
+    // The standalone run at each communication step's grid (a run per distinct step), timed.
+    let mut standalone: Vec<(f64, Channels, f64)> = Vec::new();
     let mut goal_met = true;
     let mut stretch_met = true;
     for &step_s in steps {
@@ -68,12 +71,37 @@ pub fn run(
                 sample_rate_hz: sample_hz,
                 scenario: scenario.clone(),
             };
+            let factor = decimation_factor("bench.sample_hz", sample_hz, step_s)?;
+            if !standalone.iter().any(|(h, _, _)| *h == step_s) {
+                let t0 = Instant::now();
+                let (channels, summary) =
+                    standalone_same_output(&scenario, step_s, factor, &COMPARED_CHANNELS)?;
+                let wall_s = t0.elapsed().as_secs_f64();
+                println!(
+                    "  standalone on the grid of H = {step_s:.1e} s: {wall_s:.3} s wall (time loop \
+                     {:.3} s, RTF {:.2})",
+                    summary.wall_s, summary.real_time_factor
+                );
+                standalone.push((step_s, channels, wall_s));
+            }
+            let (reference, standalone_s) = standalone
+                .iter()
+                .find(|(h, _, _)| *h == step_s)
+                .map(|(_, c, w)| (c, *w))
+                .expect("just computed");
+            let mut points = SameOutput::new(&COMPARED_CHANNELS, 1, factor)?;
             let t1 = Instant::now();
-            let cosim = run_cosim(&options, &mut |_| {})?;
+            let cosim = run_cosim_into_with_points(
+                &options,
+                &CosimControl::default(),
+                &mut |_| {},
+                &mut DiscardChannels,
+                &mut points,
+            )?;
             let cosim_s = t1.elapsed().as_secs_f64();
             let compared = compare_channels(
-                &cosim.channels,
-                &standalone.channels,
+                &points.channels,
+                reference,
                 &COMPARED_CHANNELS,
                 0.5 * duration_s,
             )?;

@@ -84,8 +84,10 @@ struct Run {
     /// Furthest position the leading wheelset may reach (m).
     end_position_m: f64,
     /// Per drive: its inputs at the current state and their derivatives of orders 1 and 2 (a
-    /// cache of [`Run::drive_images`], cleared whenever the state or the accelerations change).
-    images: std::cell::Cell<Option<[[DriveInputs; 3]; AXLES]>>,
+    /// cache of [`Run::drive_images`], cleared whenever the state or the accelerations change;
+    /// read in place: the outputs and their derivatives are read about 120 times a step, and each
+    /// read copies one entry, not the whole table of about 1 KB).
+    images: std::cell::OnceCell<[[DriveInputs; 3]; AXLES]>,
 }
 
 /// What of the running state is not rebuilt from the parameters.
@@ -229,7 +231,7 @@ impl Run {
             characteristic,
             start_position_m,
             end_position_m,
-            images: std::cell::Cell::new(None),
+            images: std::cell::OnceCell::new(),
         })
     }
 
@@ -304,7 +306,7 @@ impl Run {
             inputs_changed,
             window_shifts,
         } = &mut self.saved;
-        self.images.set(None);
+        self.images = std::cell::OnceCell::new();
         let system = &mut self.system;
         for (d, input) in system.drive_loads.iter_mut().zip(inputs) {
             *d = DriveLoads {
@@ -366,7 +368,7 @@ impl Run {
             );
         }
         zhai.set_time(t0 + h);
-        self.images.set(None);
+        self.images = std::cell::OnceCell::new();
         Ok(())
     }
 
@@ -385,7 +387,7 @@ impl Run {
             .update_accelerations(system, |sys, u, v, a| sys.refresh_drive_loads(u, v, a))
             .map_err(step_failure)?;
         self.saved.inputs_changed = false;
-        self.images.set(None);
+        self.images = std::cell::OnceCell::new();
         Ok(())
     }
 
@@ -397,24 +399,24 @@ impl Run {
     }
 
     fn drive_image(&self, k: usize, order: usize) -> DriveInputs {
-        if let Some(images) = self.images.get() {
-            return images[k][order];
-        }
+        self.images.get_or_init(|| self.compute_images())[k][order]
+    }
+
+    /// Every drive's inputs and their first and second derivatives (see [`Run::drive_images`]).
+    fn compute_images(&self) -> [[DriveInputs; 3]; AXLES] {
         let z = &self.saved.zhai;
         let (u, v, a, previous) = (z.u(), z.v(), z.a(), z.a_prev());
         let dt = z.step_size();
         let jerk: [f64; BODY_DOFS] = std::array::from_fn(|i| (a[i] - previous[i]) / dt);
         let vehicle = self.system.core.vehicle();
         let b = BODY_DOFS;
-        let images: [[DriveInputs; 3]; AXLES] = std::array::from_fn(|j| {
+        std::array::from_fn(|j| {
             [
                 vehicle.drive_inputs(j, &u[..b], &v[..b], 0.0),
                 vehicle.drive_inputs(j, &v[..b], &a[..b], 0.0),
                 vehicle.drive_inputs(j, &a[..b], &jerk, 0.0),
             ]
-        });
-        self.images.set(Some(images));
-        images[k][order]
+        })
     }
 
     /// See [`LocomotiveTrack::output_derivative`].
