@@ -251,6 +251,32 @@ pub fn check_type(
     Err(SchemaError::RealOnly { var_type, what })
 }
 
+/// The four attributes that classify a ScalarVariable (FMI 2.0.5 section 2.2.7): base type,
+/// causality, variability and `initial`. The exporter declares them in its variable table
+/// ([`crate::fmi::Variable`]`::class`), the importer reads them from a modelDescription.xml
+/// ([`crate::master::ScalarVariable`]`::class`), so both speak of a variable in the same terms.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct VariableClass {
+    /// Base type (the child element of the ScalarVariable).
+    pub var_type: VarType,
+    /// `causality` (`local` when the attribute is omitted).
+    pub causality: Causality,
+    /// `variability` (`continuous` when the attribute is omitted).
+    pub variability: Variability,
+    /// `initial`; `None`: the attribute is omitted (the standard's default then applies).
+    pub initial: Option<Initial>,
+}
+
+impl VariableClass {
+    /// Checks the class against the standard's rules ([`check_combination`], [`check_type`]);
+    /// returns the effective `initial` (the given one or the default).
+    pub fn check(&self) -> Result<Option<Initial>, SchemaError> {
+        let initial = check_combination(self.causality, self.variability, self.initial)?;
+        check_type(self.var_type, self.causality, self.variability)?;
+        Ok(initial)
+    }
+}
+
 /// One scalar value of an FMI 2.0 base type (a start value, or a value read or written).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Value {
@@ -412,6 +438,34 @@ mod tests {
         assert!(check_type(VarType::Integer, C::Output, V::Discrete).is_ok());
         let e = check_type(VarType::Boolean, C::Output, V::Continuous).unwrap_err();
         assert_eq!(e.to_string(), "a Boolean variable cannot be continuous");
+    }
+
+    #[test]
+    fn a_class_is_checked_by_both_rules() {
+        let class = VariableClass {
+            var_type: VarType::Integer,
+            causality: Causality::Output,
+            variability: Variability::Discrete,
+            initial: None,
+        };
+        assert_eq!(class.check(), Ok(Some(Initial::Calculated)));
+        let continuous = VariableClass {
+            variability: Variability::Continuous,
+            ..class
+        };
+        assert_eq!(
+            continuous.check().unwrap_err().to_string(),
+            "a Integer variable cannot be continuous"
+        );
+        let constant_input = VariableClass {
+            causality: Causality::Input,
+            variability: Variability::Constant,
+            ..class
+        };
+        assert!(matches!(
+            constant_input.check(),
+            Err(SchemaError::Combination { .. })
+        ));
     }
 
     #[test]

@@ -37,7 +37,7 @@ fn vr_of<M: FmuModel>(name: &str) -> u32 {
 fn real_outputs<M: FmuModel>() -> Vec<u32> {
     M::variables()
         .into_iter()
-        .filter(|v| v.causality == Causality::Output && v.kind == VarType::Real)
+        .filter(|v| v.class.causality == Causality::Output && v.class.var_type == VarType::Real)
         .map(|v| v.vr)
         .collect()
 }
@@ -340,7 +340,7 @@ fn max_communication_step_is_a_tunable_parameter_captured_with_the_state() {
     ] {
         let v = table.iter().find(|r| r.var.vr == MAX_STEP_VR).unwrap();
         assert_eq!(v.var.name, MAX_STEP_NAME);
-        assert_eq!(v.var.causality, Causality::Parameter);
+        assert_eq!(v.var.class.causality, Causality::Parameter);
         assert_eq!(v.var.unit.as_deref(), Some("s"));
     }
 }

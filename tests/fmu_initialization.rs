@@ -47,7 +47,7 @@ fn differs(a: f64, b: f64) -> bool {
 fn outputs<M: FmuModel>() -> Vec<Variable> {
     M::variables()
         .into_iter()
-        .filter(|v| v.causality == Causality::Output)
+        .filter(|v| v.class.causality == Causality::Output)
         .collect()
 }
 
@@ -137,7 +137,7 @@ fn check(model: &str, what: &str, declared: &Moves, moved: &Moves) {
 fn is_input<M: FmuModel>(name: &str) -> bool {
     M::variables()
         .iter()
-        .any(|v| v.name == name && v.causality == Causality::Input)
+        .any(|v| v.name == name && v.class.causality == Causality::Input)
 }
 
 // ---------------------------------------------------------------------------- GearTransmission
@@ -256,7 +256,7 @@ fn gear_transmission_declares_exactly_the_parameters_its_initial_outputs_move_wi
             .find(|v| v.vr == p.vr)
             .unwrap();
         let defaults = GearTransmission::new();
-        let set = |h: &mut Harness<GearTransmission>| match var.kind {
+        let set = |h: &mut Harness<GearTransmission>| match var.class.var_type {
             VarType::Real => {
                 let x = defaults.get_real(p.vr).unwrap();
                 let dx = if x == 0.0 { 1e-4 } else { 1e-3 * x };
@@ -371,7 +371,7 @@ fn locomotive_track_declares_exactly_the_inputs_and_parameters_its_outputs_move_
             .find(|v| v.vr == p.vr)
             .unwrap();
         let defaults = LocomotiveTrack::new();
-        let mut h = lt_in_init(&|h| match var.kind {
+        let mut h = lt_in_init(&|h| match var.class.var_type {
             VarType::Real => {
                 let x = defaults.get_real(p.vr).unwrap();
                 let x1 = match p.vr {
@@ -440,7 +440,7 @@ fn find_loop(
             .variables
             .iter()
             .enumerate()
-            .filter(|(_, v)| v.causality == locogear::master::Causality::Input)
+            .filter(|(_, v)| v.class.causality == locogear::master::Causality::Input)
             .map(|(i, _)| i + 1)
             .collect();
         for u in unknowns {

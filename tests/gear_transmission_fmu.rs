@@ -102,7 +102,7 @@ fn set_inputs(h: &mut Harness<GearTransmission>, t: f64, torque: f64) {
     assert_eq!(h.set_real(&vrs, &[torque, OMEGA_G * t, OMEGA_G]), fmi2OK);
 }
 
-const OUTPUTS: [u32; 10] = [100, 101, 102, 103, 104, 105, 106, 107, 108, 109];
+const OUTPUTS: [u32; 10] = gt::OUTPUT_VRS;
 
 /// `n` steps from the FMU's time; the bits of all outputs after each.
 fn steps(h: &mut Harness<GearTransmission>, n: usize, torque: f64) -> Vec<Vec<u64>> {

@@ -13,7 +13,7 @@ use locogear::fmus::locomotive_track::{VR_CLASS, VR_SPEED, VR_TRACK_LENGTH};
 fn outputs() -> Vec<u32> {
     LocomotiveTrack::variables()
         .into_iter()
-        .filter(|v| v.causality == Causality::Output && v.kind == VarType::Real)
+        .filter(|v| v.class.causality == Causality::Output && v.class.var_type == VarType::Real)
         .map(|v| v.vr)
         .collect()
 }
@@ -274,7 +274,7 @@ fn every_vehicle_track_and_contact_value_is_a_parameter_with_unit_range_and_desc
     let vars = LocomotiveTrack::variables();
     let parameters: Vec<_> = vars
         .iter()
-        .filter(|v| v.causality == Causality::Parameter)
+        .filter(|v| v.class.causality == Causality::Parameter)
         .collect();
     for prefix in ["vehicle.", "track.", "contact."] {
         assert!(parameters.iter().any(|v| v.name.starts_with(prefix)));
@@ -282,12 +282,12 @@ fn every_vehicle_track_and_contact_value_is_a_parameter_with_unit_range_and_desc
     for v in &parameters {
         assert!(!v.description.is_empty(), "{} has no description", v.name);
         assert!(
-            v.min.is_some() && v.max.is_some(),
+            v.range.min.is_some() && v.range.max.is_some(),
             "{} has no range",
             v.name
         );
         // The physical blocks (10..=65; a dimensionless one has unit "1").
-        if v.kind == VarType::Real && (10..=65).contains(&v.vr) {
+        if v.class.var_type == VarType::Real && (10..=65).contains(&v.vr) {
             assert!(v.unit.is_some(), "{} has no unit", v.name);
         }
     }

@@ -33,11 +33,14 @@ fn parses_the_fixture_model_description() {
     assert_eq!(md.variables.len(), 9);
     let t = md.variable("T").unwrap();
     assert_eq!(
-        (t.causality, t.unit.as_deref()),
+        (t.class.causality, t.unit.as_deref()),
         (Causality::Parameter, Some("s"))
     );
     assert_eq!(t.start, Some(Value::Real(1.0)));
-    assert_eq!(md.variable("label").unwrap().var_type, VarType::String);
+    assert_eq!(
+        md.variable("label").unwrap().class.var_type,
+        VarType::String
+    );
     assert_eq!(md.log_categories.len(), 2);
     assert_eq!(md.default_experiment.unwrap().step_size_s, Some(0.01));
     assert_eq!(md.model_structure.outputs.len(), 2);

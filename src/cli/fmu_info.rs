@@ -89,7 +89,9 @@ fn ssp_info(path: &Path, budget: &UnpackBudget, interrupt: &Interrupt) -> anyhow
         };
         for v in &fmu.model_description().variables {
             let var = VarRef::new(name, v.name.clone());
-            if v.causality != Causality::Input || system.connections().iter().any(|c| c.to == var) {
+            if v.class.causality != Causality::Input
+                || system.connections().iter().any(|c| c.to == var)
+            {
                 continue;
             }
             none = false;
@@ -175,9 +177,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             "{:<40} {:>6} {:<20} {:<10} {:<8} {:<10} {}",
             v.name,
             v.value_reference,
-            v.causality.name(),
-            v.variability.name(),
-            v.var_type.name(),
+            v.class.causality.name(),
+            v.class.variability.name(),
+            v.class.var_type.name(),
             v.unit.as_deref().unwrap_or("-"),
             v.start
                 .as_ref()

@@ -136,7 +136,7 @@ pub fn columns(system: &System, names: &[String]) -> Result<Vec<Column>, CosimEr
             continue;
         };
         for v in &fmu.model_description().variables {
-            if v.causality == Causality::Output && v.var_type != VarType::String {
+            if v.class.causality == Causality::Output && v.class.var_type != VarType::String {
                 all.push(column(VarRef::new(component, v.name.clone())));
             }
         }

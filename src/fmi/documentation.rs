@@ -23,7 +23,7 @@ fn start_text(s: &Option<Value>) -> String {
 
 fn row(r: &ResolvedVariable) -> String {
     let v = &r.var;
-    let range = match (v.min, v.max) {
+    let range = match (v.range.min, v.range.max) {
         (None, None) => String::new(),
         (lo, hi) => format!(
             "[{}, {}]",
@@ -35,7 +35,7 @@ fn row(r: &ResolvedVariable) -> String {
         "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
         escape(&v.name),
         v.vr,
-        v.causality.name(),
+        v.class.causality.name(),
         match (&v.unit, &v.display_unit, v.declared_type) {
             (Some(u), Some(d), _) => format!("{} (shown in {})", escape(u), escape(d)),
             (Some(u), None, _) => escape(u),
@@ -56,7 +56,7 @@ pub fn documentation_html<M: FmuModel>() -> Result<String, TableError> {
     let rows: String = vars.iter().map(row).collect();
     let example = vars
         .iter()
-        .find(|r| r.var.causality == super::Causality::Parameter)
+        .find(|r| r.var.class.causality == super::Causality::Parameter)
         .map(|r| {
             format!(
                 ", start_values={{'{}': {}}}",

@@ -24,7 +24,6 @@ use super::instance::{INSTANCE_MAGIC, Instance};
 use super::limits::{MAX_STEP_NAME, non_finite_output, refuse_real};
 use super::logging::{Category, Logger, ModelSink};
 use super::model::{FmuModel, ModelError};
-use super::parameter::range_check;
 use super::serialize::{decode, encode};
 use super::state_machine::{FnId, Phase};
 use super::variables::{Causality, ResolvedVariable, VarType, Variable, resolve};
@@ -144,12 +143,12 @@ fn variable<M: FmuModel>(
         .ok_or_else(|| format!("unknown value reference {vr}"))?;
     let v = &inst.vars[i];
     // Enumerations travel through the Integer functions (FMI 2.0.5 section 2.1.7).
-    let integer_like = kind == VarType::Integer && v.var.kind == VarType::Enumeration;
-    if v.var.kind != kind && !integer_like {
+    let integer_like = kind == VarType::Integer && v.var.class.var_type == VarType::Enumeration;
+    if v.var.class.var_type != kind && !integer_like {
         return Err(format!(
             "variable {} (value reference {vr}) is {}, not {}",
             v.var.name,
-            v.var.kind.name(),
+            v.var.class.var_type.name(),
             kind.name()
         ));
     }
@@ -166,8 +165,8 @@ fn settable<M: FmuModel>(inst: &Instance<M>, vr: u32, kind: VarType) -> Result<(
         Err(format!(
             "variable {} ({} {}) cannot be set in state {}",
             v.name,
-            v.variability.name(),
-            v.causality.name(),
+            v.class.variability.name(),
+            v.class.causality.name(),
             inst.phase.name()
         ))
     }
@@ -374,19 +373,19 @@ pub unsafe fn fmi2EnterInitializationMode<M: FmuModel>(c: fmi2Component) -> fmi2
 fn check_ranges<M: FmuModel>(inst: &Instance<M>) -> Result<(), ModelError> {
     for r in &inst.vars {
         let v = &r.var;
-        if v.causality != Causality::Parameter {
+        if v.class.causality != Causality::Parameter {
             continue;
         }
-        let x = match v.kind {
+        let x = match v.class.var_type {
             // Through the instance: the layer's own parameters are Reals too.
             VarType::Real => inst.get_real(v.vr)?,
-            VarType::Integer | VarType::Enumeration if v.min.is_some() || v.max.is_some() => {
+            VarType::Integer | VarType::Enumeration if v.range.is_declared() => {
                 f64::from(inst.model.get_integer(v.vr)?)
             }
             _ => continue,
         };
         let unit = v.unit.as_deref().unwrap_or("");
-        range_check(&v.name, x, unit, v.min, v.max)?;
+        v.range.check(&v.name, x, unit)?;
     }
     Ok(())
 }
@@ -402,7 +401,7 @@ fn prepare_initial_outputs<M: FmuModel>(inst: &mut Instance<M>, vrs: &[u32]) -> 
     let reads_output = vrs.iter().any(|&r| {
         inst.lookup
             .find(r)
-            .is_some_and(|i| inst.vars[i].var.causality == Causality::Output)
+            .is_some_and(|i| inst.vars[i].var.class.causality == Causality::Output)
     });
     if !reads_output {
         return Ok(());
@@ -984,11 +983,11 @@ fn derivative_variable<M: FmuModel>(
     order: fmi2Integer,
 ) -> Result<(), String> {
     let v = &variable(inst, vr, VarType::Real)?.var;
-    if v.causality != causality {
+    if v.class.causality != causality {
         return Err(format!(
             "variable {} (value reference {vr}) is {}, not {}",
             v.name,
-            v.causality.name(),
+            v.class.causality.name(),
             causality.name()
         ));
     }

@@ -35,7 +35,7 @@ pub fn max_step_variable<M: FmuModel>() -> ResolvedVariable {
             "Longest communication step fmi2DoStep accepts; a longer one is refused with fmi2Error \
              (bounds the wall time of one call)",
         );
-    var.min = Some(0.0);
+    var.range.min = Some(0.0);
     ResolvedVariable {
         var,
         start: Some(Value::Real(M::MAX_COMMUNICATION_STEP_S)),
@@ -46,7 +46,7 @@ pub fn max_step_variable<M: FmuModel>() -> ResolvedVariable {
 /// be finite (the start values and ranges of the tables are finite, and a NaN input poisons the
 /// model's state for good); the step limit must also be >= 0.
 pub fn refuse_real(v: &Variable, x: f64) -> Option<String> {
-    if v.kind != VarType::Real {
+    if v.class.var_type != VarType::Real {
         return None;
     }
     let unit = v
@@ -57,7 +57,7 @@ pub fn refuse_real(v: &Variable, x: f64) -> Option<String> {
     if !x.is_finite() {
         return Some(format!(
             "{} {} = {x}{unit}: must be finite (value refused, nothing was set)",
-            v.causality.name(),
+            v.class.causality.name(),
             v.name
         ));
     }
@@ -76,7 +76,9 @@ pub fn non_finite_output(
     mut read: impl FnMut(u32) -> Option<f64>,
 ) -> Option<(String, f64)> {
     vars.iter()
-        .filter(|r| r.var.causality == Causality::Output && r.var.kind == VarType::Real)
+        .filter(|r| {
+            r.var.class.causality == Causality::Output && r.var.class.var_type == VarType::Real
+        })
         .find_map(|r| {
             let x = read(r.var.vr)?;
             (!x.is_finite()).then(|| (r.var.name.clone(), x))

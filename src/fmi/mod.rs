@@ -43,4 +43,4 @@ pub mod variables;
 
 pub use model::{FmuModel, LogKind, ModelError, ModelInfo, ModelLog, NullLog, VecLog};
 pub use state_machine::{FnId, Phase};
-pub use variables::{Causality, Initial, VarType, Variability, Variable};
+pub use variables::{Causality, Initial, Range, VarType, Variability, Variable, VariableClass};

@@ -375,25 +375,25 @@ fn unit_definitions(vars: &[ResolvedVariable]) -> Result<UnitDefinitions, Descri
 fn scalar_variable(r: &ResolvedVariable) -> ScalarVariable {
     let v = &r.var;
     let start = r.start.as_ref().map(|s| s.to_xml_text());
-    let value = match v.kind {
+    let value = match v.class.var_type {
         VarType::Real => TypeXml::Real(RealXml {
             unit: v.unit.clone(),
             display_unit: v.display_unit.clone(),
-            min: v.min.map(xs_double_text),
-            max: v.max.map(xs_double_text),
+            min: v.range.min.map(xs_double_text),
+            max: v.range.max.map(xs_double_text),
             start,
         }),
         VarType::Enumeration => TypeXml::Enumeration(EnumerationVarXml {
             // An Enumeration has its type (checked by `variables::resolve`).
             declared_type: v.declared_type.map_or("", |t| t.name),
-            min: v.min.map(|x| (x as i64).to_string()),
-            max: v.max.map(|x| (x as i64).to_string()),
+            min: v.range.min.map(|x| (x as i64).to_string()),
+            max: v.range.max.map(|x| (x as i64).to_string()),
             start,
         }),
         VarType::Integer => TypeXml::Integer(IntegerXml {
             // Integer limits are whole numbers (checked by `variables::resolve`).
-            min: v.min.map(|x| (x as i64).to_string()),
-            max: v.max.map(|x| (x as i64).to_string()),
+            min: v.range.min.map(|x| (x as i64).to_string()),
+            max: v.range.max.map(|x| (x as i64).to_string()),
             start,
         }),
         VarType::Boolean => TypeXml::Boolean(StartOnly { start }),
@@ -403,9 +403,9 @@ fn scalar_variable(r: &ResolvedVariable) -> ScalarVariable {
         name: v.name.clone(),
         vr: v.vr,
         description: v.description.clone(),
-        causality: v.causality.name(),
-        variability: v.variability.name(),
-        initial: v.initial.map(|i| i.name()),
+        causality: v.class.causality.name(),
+        variability: v.class.variability.name(),
+        initial: v.class.initial.map(|i| i.name()),
         value,
     }
 }
@@ -488,7 +488,10 @@ fn model_structure(vars: &[ResolvedVariable]) -> ModelStructure {
         (!unknowns.is_empty()).then_some(Unknowns { unknowns })
     };
     ModelStructure {
-        outputs: pick(&|r| r.var.causality == super::Causality::Output, false),
+        outputs: pick(
+            &|r| r.var.class.causality == super::Causality::Output,
+            false,
+        ),
         initial_unknowns: pick(&|r| r.var.is_initial_unknown(), true),
     }
 }

@@ -8,7 +8,7 @@
 //! ([`rename_error`]). The layer knows no model: `P` is the model's parameter struct.
 
 use super::model::ModelError;
-use super::variables::{VarType, Variable};
+use super::variables::{Range, VarType, Variable};
 use crate::InputError;
 
 /// How a library value (in the unit of the library's field, e.g. mm) becomes the FMU's SI value.
@@ -108,8 +108,10 @@ impl<P> Parameter<P> {
                 v = v.display_unit(d);
             }
         }
-        v.min = self.min;
-        v.max = self.max;
+        v.range = Range {
+            min: self.min,
+            max: self.max,
+        };
         v
     }
 
@@ -414,7 +416,7 @@ mod tests {
         assert_eq!(rename(&TABLE, &p, other.clone()), other);
         let v = TABLE[1].variable();
         assert_eq!(
-            (v.kind, v.min, v.max),
+            (v.class.var_type, v.range.min, v.range.max),
             (VarType::Integer, Some(1.0), Some(1000.0))
         );
     }

@@ -8,8 +8,8 @@
 use std::collections::HashMap;
 
 use super::model::{FmuModel, ModelError};
-pub use crate::fmi2_schema::{Causality, Initial, Value, VarType, Variability};
-use crate::fmi2_schema::{InitialRule, check_combination, check_type};
+use crate::fmi2_schema::InitialRule;
+pub use crate::fmi2_schema::{Causality, Initial, Value, VarType, Variability, VariableClass};
 
 /// Dependencies of an output or initial unknown (ModelStructure), by variable name.
 #[derive(Clone, Debug, PartialEq, Default)]
@@ -45,21 +45,42 @@ pub struct EnumerationType {
     pub items: &'static [EnumerationItem],
 }
 
+/// The declared `[min, max]` of a Real, Integer or Enumeration variable (either bound may be
+/// absent; whole numbers for an Integer): the modelDescription's `min` and `max` attributes.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Range {
+    /// Lower limit.
+    pub min: Option<f64>,
+    /// Upper limit.
+    pub max: Option<f64>,
+}
+
+impl Range {
+    /// Whether either limit is declared.
+    pub fn is_declared(&self) -> bool {
+        self.min.is_some() || self.max.is_some()
+    }
+
+    /// The error for `x` of variable `name` (in `unit`) outside the range or not finite
+    /// ([`super::parameter::range_check`]).
+    pub fn check(&self, name: &str, x: f64, unit: &str) -> Result<(), crate::InputError> {
+        super::parameter::range_check(name, x, unit, self.min, self.max)
+    }
+}
+
 /// One scalar variable of the table.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, PartialEq)]
 pub struct Variable {
     /// Structured name, e.g. `gear_torque`, `crack.depth`, `drive[1].gear_torque`.
     pub name: String,
     /// Value reference (unique over the whole table, not only per type).
     pub vr: u32,
-    /// Base type.
-    pub kind: VarType,
-    /// Causality.
-    pub causality: Causality,
-    /// Variability.
-    pub variability: Variability,
-    /// Initial (`None`: the attribute is omitted; inputs must not have it).
-    pub initial: Option<Initial>,
+    /// Base type, causality, variability and initial (`initial: None`: the attribute is
+    /// omitted; inputs must not have it), the vocabulary shared with the importer.
+    pub class: VariableClass,
+    /// Limits (Real, Integer or Enumeration); parameters are checked against them when
+    /// initialisation ends.
+    pub range: Range,
     /// Unit (Real only), spelled as in [`crate::fmi::units`], e.g. `N.m`, `m/s2`.
     pub unit: Option<String>,
     /// Unit a tool shows the value in (Real with a unit only; a pair known to
@@ -68,11 +89,6 @@ pub struct Variable {
     pub display_unit: Option<String>,
     /// The Enumeration type of an Enumeration variable.
     pub declared_type: Option<&'static EnumerationType>,
-    /// Lower limit (Real or Integer, a whole number for an Integer); parameters are checked
-    /// against it when initialisation ends.
-    pub min: Option<f64>,
-    /// Upper limit (Real or Integer).
-    pub max: Option<f64>,
     /// One-line description.
     pub description: String,
     /// Direct dependencies of an output at communication points (on inputs).
@@ -81,20 +97,45 @@ pub struct Variable {
     pub initial_dependencies: Dependencies,
 }
 
+impl std::fmt::Debug for Variable {
+    /// The fields in the table's first layout (`kind`, `causality`, `variability`, `initial`,
+    /// `min`, `max` side by side): the GUID hashes this text ([`super::hash::guid`]), so grouping
+    /// the fields into [`VariableClass`] and [`Range`] changed no FMU's GUID.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Variable")
+            .field("name", &self.name)
+            .field("vr", &self.vr)
+            .field("kind", &self.class.var_type)
+            .field("causality", &self.class.causality)
+            .field("variability", &self.class.variability)
+            .field("initial", &self.class.initial)
+            .field("unit", &self.unit)
+            .field("display_unit", &self.display_unit)
+            .field("declared_type", &self.declared_type)
+            .field("min", &self.range.min)
+            .field("max", &self.range.max)
+            .field("description", &self.description)
+            .field("output_dependencies", &self.output_dependencies)
+            .field("initial_dependencies", &self.initial_dependencies)
+            .finish()
+    }
+}
+
 impl Variable {
-    fn new(name: &str, vr: u32, kind: VarType, causality: Causality, var: Variability) -> Self {
+    fn new(name: &str, vr: u32, var_type: VarType, causality: Causality, var: Variability) -> Self {
         Self {
             name: name.to_string(),
             vr,
-            kind,
-            causality,
-            variability: var,
-            initial: None,
+            class: VariableClass {
+                var_type,
+                causality,
+                variability: var,
+                initial: None,
+            },
+            range: Range::default(),
             unit: None,
             display_unit: None,
             declared_type: None,
-            min: None,
-            max: None,
             description: String::new(),
             output_dependencies: Dependencies::All,
             initial_dependencies: Dependencies::All,
@@ -142,23 +183,23 @@ impl Variable {
     }
 
     /// Change the base type (the constructors make Real variables).
-    pub fn of_type(mut self, kind: VarType) -> Self {
-        self.kind = kind;
-        if kind != VarType::Real && self.variability == Variability::Continuous {
-            self.variability = Variability::Discrete;
+    pub fn of_type(mut self, var_type: VarType) -> Self {
+        self.class.var_type = var_type;
+        if var_type != VarType::Real && self.class.variability == Variability::Continuous {
+            self.class.variability = Variability::Discrete;
         }
         self
     }
 
     /// Set the variability.
     pub fn variability(mut self, v: Variability) -> Self {
-        self.variability = v;
+        self.class.variability = v;
         self
     }
 
     /// Set `initial`.
     pub fn initial(mut self, i: Initial) -> Self {
-        self.initial = Some(i);
+        self.class.initial = Some(i);
         self
     }
 
@@ -178,15 +219,20 @@ impl Variable {
     pub fn enumeration(mut self, t: &'static EnumerationType) -> Self {
         self = self.of_type(VarType::Enumeration);
         self.declared_type = Some(t);
-        self.min = t.items.iter().map(|i| f64::from(i.value)).reduce(f64::min);
-        self.max = t.items.iter().map(|i| f64::from(i.value)).reduce(f64::max);
+        let values = || t.items.iter().map(|i| f64::from(i.value));
+        self.range = Range {
+            min: values().reduce(f64::min),
+            max: values().reduce(f64::max),
+        };
         self
     }
 
     /// Set the allowed range `[min, max]`.
     pub fn range(mut self, min: f64, max: f64) -> Self {
-        self.min = Some(min);
-        self.max = Some(max);
+        self.range = Range {
+            min: Some(min),
+            max: Some(max),
+        };
         self
     }
 
@@ -213,16 +259,16 @@ impl Variable {
     /// Whether the standard requires a start value (FMI 2.0.5 section 2.2.7: inputs, and
     /// variables with `initial` exact or approx).
     pub fn needs_start(&self) -> bool {
-        self.causality == Causality::Input
-            || matches!(self.initial, Some(Initial::Exact | Initial::Approx))
+        self.class.causality == Causality::Input
+            || matches!(self.class.initial, Some(Initial::Exact | Initial::Approx))
     }
 
     /// Whether this variable may be set in `initializing` (instantiated / initialization mode)
     /// or, if false, between steps.
     pub fn settable(&self, initializing: bool) -> bool {
-        match self.causality {
+        match self.class.causality {
             Causality::Input => true,
-            Causality::Parameter => initializing || self.variability == Variability::Tunable,
+            Causality::Parameter => initializing || self.class.variability == Variability::Tunable,
             _ => false,
         }
     }
@@ -230,9 +276,12 @@ impl Variable {
     /// Whether it belongs to ModelStructure/InitialUnknowns (outputs with initial approx or
     /// calculated, and calculated parameters).
     pub fn is_initial_unknown(&self) -> bool {
-        (self.causality == Causality::Output
-            && matches!(self.initial, Some(Initial::Approx | Initial::Calculated)))
-            || self.causality == Causality::CalculatedParameter
+        (self.class.causality == Causality::Output
+            && matches!(
+                self.class.initial,
+                Some(Initial::Approx | Initial::Calculated)
+            ))
+            || self.class.causality == Causality::CalculatedParameter
     }
 }
 
@@ -304,18 +353,17 @@ fn check_unique(vars: &[Variable]) -> Result<(), String> {
 
 fn check_variable(v: &Variable) -> Result<(), String> {
     let named = |e: crate::fmi2_schema::SchemaError| format!("{}: {e}", v.name);
-    let rule = InitialRule::of(v.causality, v.variability);
-    if v.initial.is_none() && rule.is_some_and(|r| r.default.is_some()) {
+    let rule = InitialRule::of(v.class.causality, v.class.variability);
+    if v.class.initial.is_none() && rule.is_some_and(|r| r.default.is_some()) {
         // The exporter writes `initial` wherever the standard allows it, so the table says
         // what a reader of the modelDescription would otherwise have to look up.
         return Err(format!(
             "{}: causality {} with variability {} needs an explicit initial",
-            v.name, v.causality, v.variability
+            v.name, v.class.causality, v.class.variability
         ));
     }
-    check_combination(v.causality, v.variability, v.initial).map_err(named)?;
-    check_type(v.kind, v.causality, v.variability).map_err(named)?;
-    match (v.kind, v.declared_type) {
+    v.class.check().map_err(named)?;
+    match (v.class.var_type, v.declared_type) {
         (VarType::Enumeration, None) => {
             return Err(format!(
                 "{}: an Enumeration variable needs its type (Variable::enumeration)",
@@ -336,7 +384,7 @@ fn check_variable(v: &Variable) -> Result<(), String> {
             ));
         }
     }
-    if v.kind != VarType::Real && v.unit.is_some() {
+    if v.class.var_type != VarType::Real && v.unit.is_some() {
         return Err(format!("{}: a unit is for Real variables", v.name));
     }
     if let Some(d) = &v.display_unit {
@@ -354,21 +402,22 @@ fn check_variable(v: &Variable) -> Result<(), String> {
     }
     let whole =
         |x: Option<f64>| x.is_none_or(|x| x.fract() == 0.0 && x.abs() <= f64::from(i32::MAX));
-    if matches!(v.kind, VarType::Integer | VarType::Enumeration) && !(whole(v.min) && whole(v.max))
+    let Range { min, max } = v.range;
+    if matches!(v.class.var_type, VarType::Integer | VarType::Enumeration)
+        && !(whole(min) && whole(max))
     {
         return Err(format!(
             "{}: an Integer range must be whole numbers",
             v.name
         ));
     }
-    if matches!(v.kind, VarType::Boolean | VarType::String) && (v.min.is_some() || v.max.is_some())
-    {
+    if matches!(v.class.var_type, VarType::Boolean | VarType::String) && v.range.is_declared() {
         return Err(format!(
             "{}: a range is for Real and Integer variables",
             v.name
         ));
     }
-    if let (Some(lo), Some(hi)) = (v.min, v.max)
+    if let (Some(lo), Some(hi)) = (min, max)
         && (lo > hi || lo.is_nan() || hi.is_nan())
     {
         return Err(format!("{}: min {lo} > max {hi}", v.name));
@@ -377,9 +426,9 @@ fn check_variable(v: &Variable) -> Result<(), String> {
 }
 
 fn read_start<M: FmuModel>(m: &M, v: &Variable) -> Result<Value, ModelError> {
-    Ok(match v.kind {
+    Ok(match v.class.var_type {
         VarType::Real => Value::Real(m.get_real(v.vr)?),
-        // Refused by `check_combination` before any start value is read.
+        // Refused by `check_variable` before any start value is read.
         VarType::Integer | VarType::Enumeration => Value::Integer(m.get_integer(v.vr)?),
         VarType::Boolean => Value::Boolean(m.get_boolean(v.vr)?),
         VarType::String => Value::String(m.get_string(v.vr)?),
@@ -402,13 +451,13 @@ fn check_dependencies(vars: &[ResolvedVariable]) -> Result<(), String> {
                 let Some(d) = by_name.get(n.as_str()) else {
                     return Err(format!("{} depends on unknown variable {n}", r.var.name));
                 };
-                let ok = d.causality == Causality::Input
-                    || (initial && d.causality == Causality::Parameter);
+                let ok = d.class.causality == Causality::Input
+                    || (initial && d.class.causality == Causality::Parameter);
                 if !ok {
                     return Err(format!(
                         "{} cannot depend on {n} ({})",
                         r.var.name,
-                        d.causality.name()
+                        d.class.causality.name()
                     ));
                 }
             }

@@ -432,11 +432,12 @@ impl<M: FmuModel> Harness<M> {
     /// fmi2FreeInstance, which the harness owns.
     pub fn call(&mut self, f: FnId) -> Option<fmi2Status> {
         let c = self.c;
-        let real_out = self.first(|v| v.kind == VarType::Real);
-        let real_in = self.first(|v| v.kind == VarType::Real && v.causality == Causality::Input);
-        let int_any = self.first(|v| v.kind == VarType::Integer);
-        let bool_any = self.first(|v| v.kind == VarType::Boolean);
-        let str_any = self.first(|v| v.kind == VarType::String);
+        let real_out = self.first(|v| v.class.var_type == VarType::Real);
+        let real_in = self
+            .first(|v| v.class.var_type == VarType::Real && v.class.causality == Causality::Input);
+        let int_any = self.first(|v| v.class.var_type == VarType::Integer);
+        let bool_any = self.first(|v| v.class.var_type == VarType::Boolean);
+        let str_any = self.first(|v| v.class.var_type == VarType::String);
         let t = self.time();
         let (mut r, mut i, mut b, mut s) =
             ([0.0f64; 1], [0i32; 1], [0i32; 1], [null::<c_char>(); 1]);
@@ -552,7 +553,7 @@ impl<M: FmuModel> Harness<M> {
     /// slot or a state); None when it takes no pointer besides the instance.
     pub fn call_with_null(&mut self, f: FnId) -> Option<fmi2Status> {
         let c = self.c;
-        let vr = self.first(|v| v.kind == VarType::Real);
+        let vr = self.first(|v| v.class.var_type == VarType::Real);
         let mut r = [0.0f64; 1];
         let (st_status, st) = match f {
             FnId::SerializedFMUstateSize | FnId::SerializeFMUstate => self.get_state(),

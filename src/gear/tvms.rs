@@ -90,6 +90,36 @@ pub struct AngleRange {
 
 /// The TVMS table over one pinion revolution with its periodic, linearly interpolated lookup.
 /// Serialisable so that an FMU can save its whole state (FMI 2.0 serialised FMU state).
+///
+/// A healthy table repeats with the mesh period (docs/model.md section 3); a root crack on
+/// tooth 0 lowers the stiffness only while that tooth is in mesh, and most where it carries the
+/// load alone:
+///
+/// ```
+/// use locogear::gear::{CrackParams, GearPairParams, TableParams, TvmsTable};
+/// let gear = GearPairParams::default(); // z1 = 23, z2 = 120, m = 10 mm
+/// let table = TableParams { points_per_mesh: 64, ..Default::default() };
+/// let healthy = TvmsTable::healthy(&gear, &table).unwrap();
+/// let n = healthy.points_per_mesh();
+/// let v = healthy.values();
+/// assert!((0..n).all(|i| v[i] == v[i + n])); // exactly periodic, one mesh period apart
+///
+/// let cracked_at = |depth_mm: f64| {
+///     let crack = CrackParams { depth_mm, ..Default::default() };
+///     TvmsTable::build(&gear, &crack, &table).unwrap()
+/// };
+/// let cracked = cracked_at(5.0);
+/// let single = cracked.cracked_tooth_single_contact();
+/// let drop_at = |t: &TvmsTable| 1.0 - t.mean_over(single) / healthy.mean_over(single);
+/// let drop = drop_at(&cracked);
+/// // A deeper crack weakens the tooth more (Chen & Shao 2011); the limit is 12.7 mm here.
+/// assert!(drop > 0.0 && drop_at(&cracked_at(10.0)) > drop, "single-contact drop {drop}");
+/// // One tooth in 23 is cracked: the mean over a revolution drops far less.
+/// assert!(cracked.mean() < healthy.mean() && cracked.mean() > (1.0 - drop) * healthy.mean());
+/// // Away from the cracked tooth's engagement the two tables agree.
+/// let far = cracked.cracked_tooth_engagement().end_rad + 0.5;
+/// assert_eq!(cracked.stiffness(far), healthy.stiffness(far));
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TvmsTable {
     /// z1 points_per_mesh values plus the first one repeated, so that i + 1 is always valid.

@@ -5,7 +5,7 @@
 //! `fmi2FreeInstance` (its saved states first), then, when the last instance and the last [`Fmu`]
 //! handle are gone, the library is closed with `dlclose`, then the temporary folder is deleted.
 
-use std::ffi::{CStr, CString, c_void};
+use std::ffi::{CStr, CString};
 use std::path::{Path, PathBuf};
 use std::rc::Rc;
 
@@ -400,11 +400,6 @@ impl FmuInstance {
         self.core.channel.sink().records()
     }
 
-    /// Remove and return the log records kept so far.
-    pub fn take_log(&self) -> Vec<LogRecord> {
-        self.core.channel.sink().take()
-    }
-
     /// The variable called `name` in the modelDescription.
     pub fn variable(&self, name: &str) -> Result<&ScalarVariable, FmuError> {
         self.core
@@ -672,8 +667,8 @@ impl FmuInstance {
 
     fn typed_variable(&self, name: &str, expected: VarType) -> Result<u32, FmuError> {
         let variable = self.variable(name)?;
-        let compatible = variable.var_type == expected
-            || (expected == VarType::Integer && variable.var_type == VarType::Enumeration);
+        let compatible = variable.class.var_type == expected
+            || (expected == VarType::Integer && variable.class.var_type == VarType::Enumeration);
         if compatible {
             Ok(variable.value_reference)
         } else {
@@ -681,7 +676,7 @@ impl FmuInstance {
                 component: self.core.name.clone(),
                 variable: name.to_string(),
                 expected,
-                found: variable.var_type,
+                found: variable.class.var_type,
             })
         }
     }
@@ -700,7 +695,7 @@ impl FmuInstance {
     /// Get one variable by name, with its declared type.
     pub fn get_value(&mut self, name: &str) -> Result<Value, FmuError> {
         let variable = self.variable(name)?;
-        let (vr, var_type) = ([variable.value_reference], variable.var_type);
+        let (vr, var_type) = ([variable.value_reference], variable.class.var_type);
         self.get_value_by_ref(vr[0], var_type)
     }
 
@@ -741,22 +736,12 @@ impl FmuInstance {
         Ok(out[0])
     }
 
-    /// Set an Integer (or Enumeration) variable by name.
-    pub fn set_integer_by_name(&mut self, name: &str, value: i32) -> Result<(), FmuError> {
-        self.set_value(name, &Value::Integer(value))
-    }
-
     /// Get an Integer (or Enumeration) variable by name.
     pub fn get_integer_by_name(&mut self, name: &str) -> Result<i32, FmuError> {
         let vr = self.typed_variable(name, VarType::Integer)?;
         let mut out = [0];
         self.get_integer(&[vr], &mut out)?;
         Ok(out[0])
-    }
-
-    /// Set a Boolean variable by name.
-    pub fn set_boolean_by_name(&mut self, name: &str, value: bool) -> Result<(), FmuError> {
-        self.set_value(name, &Value::Boolean(value))
     }
 
     /// Get a Boolean variable by name.
@@ -851,11 +836,6 @@ impl FmuInstance {
             core: Rc::clone(&self.core),
             ptr,
         })
-    }
-
-    /// The raw `fmi2Component` (for calls this wrapper does not cover).
-    pub fn raw_component(&self) -> *mut c_void {
-        self.core.component
     }
 }
 

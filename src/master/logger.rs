@@ -84,11 +84,6 @@ impl LogSink {
         let skip = records.len().saturating_sub(n);
         records.iter().skip(skip).map(ToString::to_string).collect()
     }
-
-    /// Remove and return every record.
-    pub fn take(&self) -> Vec<LogRecord> {
-        self.lock().drain(..).collect()
-    }
 }
 
 /// The non-variadic callback the C shim calls with a finished message.

@@ -27,7 +27,9 @@ pub use fmi2::Status;
 pub use imported_fmu::{Fmu, FmuError, FmuInstance, FmuState, InstanceOptions};
 pub use library::LibraryError;
 pub use logger::{LogRecord, LogSink};
-pub use model_description::{Causality, Initial, ModelDescription, ScalarVariable, Variability};
+pub use model_description::{
+    Causality, Initial, ModelDescription, ScalarVariable, Variability, VariableClass,
+};
 pub mod system;
 
 pub use system::{

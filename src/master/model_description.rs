@@ -10,7 +10,7 @@ use std::collections::HashMap;
 use quick_xml::XmlVersion;
 use quick_xml::events::{BytesStart, Event};
 
-pub use crate::fmi2_schema::{Causality, Initial, Value, VarType, Variability};
+pub use crate::fmi2_schema::{Causality, Initial, Value, VarType, Variability, VariableClass};
 
 /// Why a modelDescription.xml could not be read.
 #[derive(Debug, thiserror::Error)]
@@ -151,14 +151,9 @@ pub struct ScalarVariable {
     pub value_reference: u32,
     /// description
     pub description: Option<String>,
-    /// causality (default local)
-    pub causality: Causality,
-    /// variability (default continuous)
-    pub variability: Variability,
-    /// initial, when given
-    pub initial: Option<Initial>,
-    /// Base type (the child element).
-    pub var_type: VarType,
+    /// Base type (the child element), causality (default local), variability (default
+    /// continuous) and initial (when given), the vocabulary shared with the exporter.
+    pub class: VariableClass,
     /// start, when given
     pub start: Option<Value>,
     /// unit (Real only), when given on the variable
@@ -221,6 +216,28 @@ pub struct ModelStructure {
 }
 
 /// What the importer knows about an FMU from its modelDescription.xml.
+///
+/// The exporter's modelDescription.xml of the Oscillator FMU, read back by the importer (both
+/// use the vocabulary of [`crate::fmi2_schema`]); and a description the importer refuses:
+///
+/// ```
+/// use locogear::fmi::model_description::model_description;
+/// use locogear::fmus::oscillator::{Oscillator, VR_FORCE, VR_MASS};
+/// use locogear::master::{Causality, ModelDescription, Value, VarType};
+/// let xml = model_description::<Oscillator>().unwrap();
+/// let md = ModelDescription::parse(&xml).unwrap();
+/// assert_eq!(md.co_simulation.as_ref().unwrap().model_identifier, "Oscillator");
+/// let by_vr = |vr| md.variables.iter().find(|v| v.value_reference == vr).unwrap();
+/// let force = by_vr(VR_FORCE);
+/// assert_eq!((force.class.causality, force.class.var_type), (Causality::Input, VarType::Real));
+/// let mass = by_vr(VR_MASS);
+/// assert_eq!(mass.class.causality, Causality::Parameter);
+/// assert_eq!(mass.start, Some(Value::Real(1.0))); // the model's default mass, kg
+///
+/// let bad = xml.replacen(r#"causality="input""#, r#"causality="inpt""#, 1);
+/// let err = ModelDescription::parse(&bad).unwrap_err().to_string();
+/// assert!(err.contains("causality") && err.contains("inpt"), "{err}");
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModelDescription {
     /// fmiVersion (must start with "2." for this importer)
@@ -704,24 +721,26 @@ fn scalar_variable(
     Ok(ScalarVariable {
         value_reference,
         description: attrs.get("description").cloned(),
-        causality: parse_enum(
-            attrs,
-            &el,
-            "causality",
-            Causality::from_name,
-            Causality::CHOICES,
-        )?
-        .unwrap_or_default(),
-        variability: parse_enum(
-            attrs,
-            &el,
-            "variability",
-            Variability::from_name,
-            Variability::CHOICES,
-        )?
-        .unwrap_or_default(),
-        initial: parse_enum(attrs, &el, "initial", Initial::from_name, Initial::CHOICES)?,
-        var_type,
+        class: VariableClass {
+            var_type,
+            causality: parse_enum(
+                attrs,
+                &el,
+                "causality",
+                Causality::from_name,
+                Causality::CHOICES,
+            )?
+            .unwrap_or_default(),
+            variability: parse_enum(
+                attrs,
+                &el,
+                "variability",
+                Variability::from_name,
+                Variability::CHOICES,
+            )?
+            .unwrap_or_default(),
+            initial: parse_enum(attrs, &el, "initial", Initial::from_name, Initial::CHOICES)?,
+        },
         start,
         unit: type_attrs.get("unit").cloned(),
         declared_type: type_attrs.get("declaredType").cloned(),
@@ -763,7 +782,10 @@ mod tests {
         );
         assert_eq!(md.default_experiment.unwrap().step_size_s, Some(1e-3));
         let t = md.variable("drive[1].torque").unwrap();
-        assert_eq!((t.value_reference, t.causality), (3, Causality::Input));
+        assert_eq!(
+            (t.value_reference, t.class.causality),
+            (3, Causality::Input)
+        );
         assert_eq!(
             (t.start.clone(), t.unit.as_deref()),
             (Some(Value::Real(1.5)), Some("N.m"))
@@ -773,7 +795,10 @@ mod tests {
             md.variable("s").unwrap().start,
             Some(Value::String("a&b".into()))
         );
-        assert_eq!(md.variable("y").unwrap().initial, Some(Initial::Calculated));
+        assert_eq!(
+            md.variable("y").unwrap().class.initial,
+            Some(Initial::Calculated)
+        );
         assert_eq!(md.model_structure.outputs[0].dependencies, Some(vec![1]));
         assert_eq!(md.model_structure.initial_unknowns[0].dependencies, None);
         assert_eq!(
@@ -877,7 +902,7 @@ mod tests {
             }]
         );
         let profile = md.variable("profile").unwrap();
-        assert_eq!(profile.var_type, VarType::Enumeration);
+        assert_eq!(profile.class.var_type, VarType::Enumeration);
         assert_eq!(profile.start, Some(Value::Integer(1)));
         let t = md
             .enumeration_type(profile.declared_type.as_deref().unwrap())

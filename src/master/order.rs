@@ -21,7 +21,10 @@ pub fn output_has_feedthrough(md: &ModelDescription, name: &str) -> bool {
     let Some(position) = md.variables.iter().position(|v| v.name == name) else {
         return true;
     };
-    let inputs = md.variables.iter().any(|v| v.causality == Causality::Input);
+    let inputs = md
+        .variables
+        .iter()
+        .any(|v| v.class.causality == Causality::Input);
     let declared = md
         .model_structure
         .outputs
@@ -34,7 +37,7 @@ pub fn output_has_feedthrough(md: &ModelDescription, name: &str) -> bool {
                 && md
                     .variables
                     .get(i - 1)
-                    .is_some_and(|v| v.causality == Causality::Input)
+                    .is_some_and(|v| v.class.causality == Causality::Input)
         }),
     }
 }

@@ -1016,7 +1016,7 @@ impl SspPackage {
                 var.component, var.variable
             )));
         };
-        let mut value = match (&p.value, declared.var_type) {
+        let mut value = match (&p.value, declared.class.var_type) {
             (Value::Integer(i), VarType::Real) => Value::Real(f64::from(*i)),
             _ => p.value.clone(),
         };

@@ -472,30 +472,30 @@ impl System {
         to_unit: Option<DeclaredUnit>,
     ) -> Result<(), MasterError> {
         let out = self.lookup(&from)?;
-        if out.causality != Causality::Output {
+        if out.class.causality != Causality::Output {
             return Err(MasterError::Causality {
                 var: from,
-                found: out.causality,
+                found: out.class.causality,
                 side: "start",
                 expected: "output",
             });
         }
         let input = self.lookup(&to)?;
-        if input.causality != Causality::Input {
+        if input.class.causality != Causality::Input {
             return Err(MasterError::Causality {
                 var: to,
-                found: input.causality,
+                found: input.class.causality,
                 side: "end",
                 expected: "input",
             });
         }
         let integer_like = |t: VarType| matches!(t, VarType::Integer | VarType::Enumeration);
-        let same = out.var_type == input.var_type
-            || (integer_like(out.var_type) && integer_like(input.var_type));
+        let same = out.class.var_type == input.class.var_type
+            || (integer_like(out.class.var_type) && integer_like(input.class.var_type));
         if !same {
             return Err(MasterError::TypeMismatch {
-                from_type: out.var_type,
-                to_type: input.var_type,
+                from_type: out.class.var_type,
+                to_type: input.class.var_type,
                 from,
                 to,
             });
@@ -503,7 +503,7 @@ impl System {
         if self.connections.iter().any(|c| c.to == to) {
             return Err(MasterError::InputConnectedTwice(to));
         }
-        if out.var_type == VarType::Real {
+        if out.class.var_type == VarType::Real {
             let from_unit = from_unit.or_else(|| self.unit_of(&from));
             let to_unit = to_unit.or_else(|| self.unit_of(&to));
             match units::conversion(from_unit.as_ref(), to_unit.as_ref()) {
@@ -603,13 +603,13 @@ impl System {
     pub fn set_start(&mut self, var: VarRef, value: Value) -> Result<(), MasterError> {
         let declared = self.lookup(&var)?;
         let integer_like =
-            declared.var_type == VarType::Enumeration && value.var_type() == VarType::Integer;
-        if declared.var_type != value.var_type() && !integer_like {
+            declared.class.var_type == VarType::Enumeration && value.var_type() == VarType::Integer;
+        if declared.class.var_type != value.var_type() && !integer_like {
             return Err(MasterError::from(FmuError::WrongType {
                 component: var.component.clone(),
                 variable: var.variable.clone(),
                 expected: value.var_type(),
-                found: declared.var_type,
+                found: declared.class.var_type,
             }));
         }
         self.start_values.retain(|(v, _)| *v != var);
@@ -619,7 +619,7 @@ impl System {
 
     /// The declared type of `var`, if the component and variable exist.
     pub fn start_type(&self, var: &VarRef) -> Option<VarType> {
-        self.lookup(var).ok().map(|v| v.var_type)
+        self.lookup(var).ok().map(|v| v.class.var_type)
     }
 
     /// The start values given so far.
@@ -630,7 +630,7 @@ impl System {
     /// Record `var` at the communication points. Without any call, every numeric output of every
     /// component is recorded.
     pub fn record(&mut self, var: VarRef) -> Result<(), MasterError> {
-        if self.lookup(&var)?.var_type == VarType::String {
+        if self.lookup(&var)?.class.var_type == VarType::String {
             return Err(MasterError::NotRecordable(var));
         }
         let list = self.recorded.get_or_insert_with(Vec::new);
@@ -650,7 +650,10 @@ impl System {
                 fmu.model_description()
                     .variables
                     .iter()
-                    .filter(|v| v.causality == Causality::Output && v.var_type != VarType::String)
+                    .filter(|v| {
+                        v.class.causality == Causality::Output
+                            && v.class.var_type != VarType::String
+                    })
                     .map(|v| VarRef::new(name.clone(), v.name.clone()))
                     .collect::<Vec<_>>()
             })
@@ -787,7 +790,7 @@ pub fn initialization_waves(system: &System) -> Vec<InitializationWave> {
         Some(
             deps.iter()
                 .filter_map(|&d| md.variables.get(d.wrapping_sub(1)))
-                .filter(|v| v.causality == Causality::Input)
+                .filter(|v| v.class.causality == Causality::Input)
                 .map(|v| v.name.clone())
                 .collect(),
         )
@@ -949,7 +952,7 @@ impl Plan {
             let input = system.lookup(&connection.to)?;
             let from = plan.index(&connection.from.component);
             let to = plan.index(&connection.to.component);
-            let slot = plan.reads[from].slot(from, out.var_type, out.value_reference);
+            let slot = plan.reads[from].slot(from, out.class.var_type, out.value_reference);
             let writes = &mut plan.writes[to];
             let vr = input.value_reference;
             match slot.var_type {
@@ -979,12 +982,15 @@ impl Plan {
         }
         for var in system.recorded_vars() {
             let declared = system.lookup(&var)?;
-            if declared.var_type == VarType::String {
+            if declared.class.var_type == VarType::String {
                 return Err(MasterError::NotRecordable(var));
             }
             let component = plan.index(&var.component);
-            let slot =
-                plan.reads[component].slot(component, declared.var_type, declared.value_reference);
+            let slot = plan.reads[component].slot(
+                component,
+                declared.class.var_type,
+                declared.value_reference,
+            );
             plan.recorded.push(RecordedVar {
                 unit: declared.unit.clone(),
                 var,
@@ -1031,11 +1037,6 @@ impl Simulation {
     /// Number of communication steps in the run.
     pub fn step_count(&self) -> usize {
         self.points.len() - 1
-    }
-
-    /// The instance called `name` (for extra get/set between steps).
-    pub fn instance_mut(&mut self, name: &str) -> Option<&mut FmuInstance> {
-        self.instances.iter_mut().find(|i| i.name() == name)
     }
 
     /// The recording so far.
@@ -1355,7 +1356,7 @@ impl Interpolation {
             {
                 let from = plan.index(&c.from.component);
                 let out = system.lookup(&c.from)?;
-                if !is_leader(from) || out.var_type != VarType::Real {
+                if !is_leader(from) || out.class.var_type != VarType::Real {
                     continue;
                 }
                 let leader = this
@@ -1403,7 +1404,7 @@ impl Interpolation {
                 continue;
             }
             let out = system.lookup(&connection.from)?;
-            if out.var_type != VarType::Real {
+            if out.class.var_type != VarType::Real {
                 continue;
             }
             let feed = match this.feeds.iter().position(|f| f.index == from) {

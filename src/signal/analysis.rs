@@ -37,6 +37,39 @@ pub struct Analysis {
 
 /// Analyses `signal` with the sampled shaft angle `angle_rad` as tachometer (see
 /// [`asa_from_angle`]).
+///
+/// A pinion of 23 teeth turning at 37 Hz, sampled at 10 kHz for 32 revolutions: the mesh
+/// vibration (order 23) is synchronous with the shaft and survives the average; a vibration at
+/// the non-integer order 7.25 (from another shaft) averages out; a short impulse once per
+/// revolution, as a cracked tooth gives (docs/model.md section 11), raises FM4 far above the
+/// 3 of a Gaussian difference signal.
+///
+/// ```
+/// use locogear::signal::{AnalysisConfig, analyze_angle};
+/// use std::f64::consts::TAU;
+/// let (f_shaft_hz, dt) = (37.0, 1e-4);
+/// let n = (32.0 / f_shaft_hz / dt) as usize;
+/// let angle: Vec<f64> = (0..n).map(|i| TAU * f_shaft_hz * i as f64 * dt).collect();
+/// let impulse = |th: f64| (-((th % TAU - 1.0) / 0.02).powi(2)).exp(); // at 1 rad, 0.02 rad wide
+/// let signal = |with_crack: bool| -> Vec<f64> {
+///     angle
+///         .iter()
+///         .map(|&th| {
+///             (23.0 * th).sin()
+///                 + 0.5 * (7.25 * th).sin()
+///                 + if with_crack { 0.3 * impulse(th) } else { 0.0 }
+///         })
+///         .collect()
+/// };
+/// let cfg = AnalysisConfig::default(); // 1024 points per revolution, 23 teeth
+/// let healthy = analyze_angle(&signal(false), &angle, dt, &cfg).unwrap();
+/// assert!((healthy.order_amplitudes[23] - 1.0).abs() < 0.01);
+/// assert!(healthy.order_amplitudes[7] < 0.05); // the 0.5 of order 7.25 is averaged out
+/// assert!((healthy.indicators.kurtosis - 1.5).abs() < 0.05); // a sine's kurtosis is 3/2
+///
+/// let cracked = analyze_angle(&signal(true), &angle, dt, &cfg).unwrap();
+/// assert!(cracked.indicators.fm4 > 10.0, "FM4 {}", cracked.indicators.fm4);
+/// ```
 pub fn analyze_angle(
     signal: &[f64],
     angle_rad: &[f64],

@@ -372,6 +372,32 @@ fn moving_mass_kg(s: &Scenario) -> f64 {
 
 /// Runs a scenario in memory. `progress` receives the completed fraction (0 to 1) a few hundred
 /// times per run.
+///
+/// A short run of the reference locomotive (docs/model.md sections 5 to 9) at 100 km/h, with a
+/// 5 mm crack on the pinion of drive 1:
+///
+/// ```
+/// use locogear::simulate::{Scenario, run_scenario};
+/// let mut s = Scenario { duration_s: 0.02, ..Default::default() };
+/// s.crack.depth_mm = 5.0;
+/// let r = run_scenario(&s, &mut |_fraction| {}).unwrap();
+/// // Decimated to the 10 kHz default output rate.
+/// let t = &r.channels.time_s;
+/// assert!(t.windows(2).all(|w| ((w[1] - w[0]) - 1e-4).abs() < 1e-9));
+/// // The traction controller holds the speed: 100 km/h = 27.78 m/s.
+/// let speed = r.channels.get("vehicle.speed").unwrap();
+/// assert!(speed.iter().all(|v| (v - 100.0 / 3.6).abs() < 0.01));
+/// // The wheels carry the locomotive's weight (static equilibrium at the start).
+/// let v = &s.vehicle;
+/// let weight_n = 9.81
+///     * (v.carbody_mass_kg + 2.0 * v.bogie_mass_kg + 4.0 * (v.wheelset_mass_kg + v.motor_mass_kg));
+/// let carried: f64 = r.summary.static_axle_loads_n.iter().sum();
+/// assert!((carried / weight_n - 1.0).abs() < 0.01, "{carried} N of {weight_n} N");
+/// // The pinion meshes: its stiffness swings between single and double tooth contact.
+/// let k = r.channels.get("drive[1].mesh_stiffness").unwrap();
+/// let (lo, hi) = k.iter().fold((f64::MAX, 0.0f64), |(lo, hi), &x| (lo.min(x), hi.max(x)));
+/// assert!(hi > 1.2 * lo);
+/// ```
 pub fn run_scenario(s: &Scenario, progress: &mut dyn FnMut(f64)) -> Result<RunResult, SimError> {
     let (mut loco, start_position) = build_validated(&s.validate()?)?;
     run_locomotive(s, &mut loco, start_position, progress, |_, _| false)

@@ -499,10 +499,10 @@ mod tests {
         // (a master that writes all start values gets the library defaults bit for bit).
         let mut m = GearTransmission::new();
         for v in GearTransmission::variables() {
-            if v.causality == crate::fmi::Causality::Output {
+            if v.class.causality == crate::fmi::Causality::Output {
                 continue;
             }
-            match v.kind {
+            match v.class.var_type {
                 VarType::Real => m.set_real(v.vr, m.get_real(v.vr).unwrap()).unwrap(),
                 VarType::Integer | VarType::Enumeration => {
                     m.set_integer(v.vr, m.get_integer(v.vr).unwrap()).unwrap()

@@ -51,6 +51,27 @@ pub const VR_DTE: u32 = 107;
 pub const VR_PINION_ANGLE: u32 = 108;
 /// Value reference of output `pinion_speed` (rad/s).
 pub const VR_PINION_SPEED: u32 = 109;
+/// Every output, in value-reference order (the order of [`OUTPUT_NAMES`]).
+pub const OUTPUT_VRS: [u32; 10] = [
+    VR_GEAR_FORCE_X,
+    VR_GEAR_FORCE_Z,
+    VR_GEAR_TORQUE,
+    VR_PINION_FORCE_X,
+    VR_PINION_FORCE_Z,
+    VR_MESH_FORCE,
+    VR_MESH_STIFFNESS,
+    VR_DTE,
+    VR_PINION_ANGLE,
+    VR_PINION_SPEED,
+];
+// The model reads output `vr` at index `vr - VR_GEAR_FORCE_X`: the outputs are contiguous.
+const _: () = {
+    let mut i = 0;
+    while i < OUTPUT_VRS.len() {
+        assert!(OUTPUT_VRS[i] == VR_GEAR_FORCE_X + i as u32);
+        i += 1;
+    }
+};
 
 // Parameters: gear pair 200..=210 (Real) and 300..=301 (Integer), crack 220..=222 and
 // 302..=303, drive 230..=234, TVMS table 304..=305, solver 240. The table of
@@ -297,17 +318,17 @@ pub fn outputs() -> Vec<Variable> {
         .iter()
         .zip(OUTPUT_UNITS)
         .zip(described)
-        .enumerate()
-        .map(|(i, ((name, unit), (text, feedthrough)))| {
-            Variable::output(name, VR_GEAR_FORCE_X + i as u32)
+        .zip(OUTPUT_VRS)
+        .map(|(((name, unit), (text, feedthrough)), vr)| {
+            Variable::output(name, vr)
                 .unit(unit)
                 .describe(text)
-                .depends_on(match (feedthrough, VR_GEAR_FORCE_X + i as u32) {
+                .depends_on(match (feedthrough, vr) {
                     (true, VR_DTE) => &positions,
                     (true, _) => kinematic,
                     (false, _) => &[],
                 })
-                .initially_depends_on(&initial_dependencies(VR_GEAR_FORCE_X + i as u32))
+                .initially_depends_on(&initial_dependencies(vr))
         })
         .collect()
 }

@@ -661,7 +661,7 @@ impl FmuModel for LocomotiveTrack {
             Some(run) => run.output(vr),
             None => Self::variables()
                 .iter()
-                .any(|v| v.vr == vr && v.kind == VarType::Real)
+                .any(|v| v.vr == vr && v.class.var_type == VarType::Real)
                 .then_some(0.0),
         }
         .ok_or(ModelError::UnknownReference { kind: "Real", vr })
