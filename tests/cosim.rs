@@ -77,6 +77,7 @@ fn cosim(step_s: f64, algorithm: Algorithm, stop_s: f64, sample_hz: f64) -> Chan
         stop_s,
         crack_depth_mm: Some(CRACK_MM),
         sample_rate_hz: sample_hz,
+        initial_inputs: Default::default(),
         scenario: Scenario::default(),
     };
     run_cosim(&options, &mut |_| {})
@@ -296,6 +297,7 @@ fn a_sample_rate_that_is_not_a_whole_number_of_steps_is_refused() {
         stop_s: 0.01,
         crack_depth_mm: None,
         sample_rate_hz: 5_000.0,
+        initial_inputs: Default::default(),
         scenario: Scenario::default(),
     };
     let err = run_cosim(&options, &mut |_| {}).unwrap_err().to_string();

@@ -651,6 +651,7 @@ fn a_master_that_reads_nothing_after_initialisation_starts_as_locogear_cosim() {
         stop_s: SPAN_S,
         crack_depth_mm: None,
         sample_rate_hz: 1.0 / STEP_S,
+        initial_inputs: Default::default(),
         scenario: Scenario::default(),
     };
     let reference = run_cosim(&options, &mut |_| {}).expect("locogear cosim");

@@ -18,7 +18,7 @@ use locogear::cosim::{
     ComponentIo, CosimControl, CosimError, CosimOptions, SystemRunOptions, run_cosim_recording_io,
     run_cosim_with,
 };
-use locogear::master::{Algorithm, Value};
+use locogear::master::{Algorithm, InitialInputs, Value};
 use locogear::simulate::channels::push_number;
 
 /// The system package in the repository, written by tools/build-fmus.
@@ -51,6 +51,12 @@ pub struct Args {
     /// then drive1..drive4).
     #[arg(long, default_value = "interpolated")]
     algorithm: String,
+    /// Start convention: exchanged (the connected inputs are exchanged in Initialization Mode in
+    /// dependency order and the first step gets them from the outputs after initialisation) or
+    /// zero (fmpy's simulate_ssp: no exchange in Initialization Mode, every connected input 0 for
+    /// the first step; jacobi and gauss-seidel only). See docs/cosimulation.md.
+    #[arg(long, default_value = "exchanged", value_name = "exchanged|zero")]
+    initial_inputs: String,
     /// Stop time (s). Default: the SSD's DefaultExperiment stopTime, else 1 s.
     #[arg(long)]
     stop: Option<f64>,
@@ -351,6 +357,7 @@ fn parse_set(text: &str) -> anyhow::Result<(String, Value)> {
 fn run_general(
     args: &Args,
     algorithm: Algorithm,
+    initial_inputs: InitialInputs,
     ssp: &Path,
     with_locomotive: bool,
     interrupt: &Interrupt,
@@ -378,6 +385,7 @@ fn run_general(
         algorithm,
         sample_rate_hz: args.sample_rate,
         record: args.record.clone(),
+        initial_inputs,
         start_values: args
             .set
             .iter()
@@ -411,6 +419,7 @@ fn run_general(
         "simulated_s": summary.stop_s,
         "communication_step_s": summary.step_s,
         "algorithm": algorithm.to_string(),
+        "initial_inputs": initial_inputs.to_string(),
         "gauss_seidel_order": summary.order,
         "columns": summary.columns.iter().map(|c| serde_json::json!({"name": c.name, "unit": c.unit})).collect::<Vec<_>>(),
         "initialization_s": timings.initialization_s,
@@ -446,13 +455,34 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             args.algorithm
         ))
     })?;
+    let initial_inputs: InitialInputs = args.initial_inputs.parse().map_err(|_| {
+        BadInput(format!(
+            "--initial-inputs {:?}: must be exchanged or zero",
+            args.initial_inputs
+        ))
+    })?;
+    if initial_inputs == InitialInputs::Zero && algorithm == Algorithm::Interpolated {
+        return Err(BadInput(
+            "--initial-inputs zero needs --algorithm jacobi or gauss-seidel (the interpolated \
+             algorithm passes the outputs' polynomials, which a zero start does not have)"
+                .to_string(),
+        )
+        .into());
+    }
     let columns = crate::cli::simulate::selected_columns(&args.channels)?;
     // Installed before anything is unpacked, so that no folder can outlive a signal.
     let interrupt = Interrupt::install()?;
     let system = system_package(args.ssp.as_deref())?;
     let with_locomotive = has_locomotive(&system.path);
     if !(with_locomotive && args.record.is_empty() && args.set.is_empty()) {
-        return run_general(&args, algorithm, &system.path, with_locomotive, &interrupt);
+        return run_general(
+            &args,
+            algorithm,
+            initial_inputs,
+            &system.path,
+            with_locomotive,
+            &interrupt,
+        );
     }
     let stop_s = args.stop.unwrap_or(1.0);
     let sample_rate = args
@@ -474,6 +504,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         stop_s,
         crack_depth_mm: args.crack_depth,
         sample_rate_hz: sample_rate,
+        initial_inputs,
         scenario: locogear::simulate::Scenario::default(),
     };
     let bar = if std::io::stderr().is_terminal() {

@@ -15,7 +15,8 @@ use super::run::{CosimControl, CosimError};
 use crate::InputError;
 use crate::master::ssp::{SspError, SspPackage};
 use crate::master::{
-    Algorithm, Causality, MasterError, Recording, RunConfig, RunResult, Simulation, System,
+    Algorithm, Causality, InitialInputs, MasterError, Recording, RunConfig, RunResult, Simulation,
+    System,
     UnpackBudget, Value, VarRef, VarType,
 };
 use crate::simulate::ChannelSink;
@@ -48,6 +49,8 @@ pub struct SystemRunOptions {
     pub record: Vec<String>,
     /// Start values (`component.variable`, value) set after the package's bindings.
     pub start_values: Vec<(String, Value)>,
+    /// What the connected inputs hold at the first step (the master's start convention).
+    pub initial_inputs: InitialInputs,
 }
 
 /// Figures of a general run.
@@ -279,7 +282,8 @@ pub fn prepare(
     }
     let step_s = step_of(&system, options)?;
     let stop_s = options.stop_s.or(package.ssd.stop_time_s).unwrap_or(1.0);
-    let config = run_config(stop_s, step_s, options.algorithm, options.sample_rate_hz)?;
+    let mut config = run_config(stop_s, step_s, options.algorithm, options.sample_rate_hz)?;
+    config.initial_inputs = options.initial_inputs;
     Ok(PreparedRun {
         _package: package,
         system,

@@ -14,7 +14,8 @@ use crate::InputError;
 use crate::fmus::gear_transmission as gt;
 use crate::master::ssp::SspError;
 use crate::master::{
-    Algorithm, MasterError, Recording, RunConfig, System, Timings, UnpackBudget, Value, VarRef,
+    Algorithm, InitialInputs, MasterError, Recording, RunConfig, System, Timings, UnpackBudget,
+    Value, VarRef,
 };
 use crate::signal::decimate::Decimator;
 use crate::simulate::channels::channel_specs;
@@ -45,6 +46,8 @@ pub struct CosimOptions {
     /// and decimated by n = 1 / (rate step) ([`crate::signal::decimate`]), which must be a whole
     /// number (else the run is refused, naming the nearest possible rates).
     pub sample_rate_hz: f64,
+    /// What the connected inputs hold at the first step (the master's start convention).
+    pub initial_inputs: InitialInputs,
 }
 
 /// What bounds a co-simulation from outside: the unpack budget of its archives and a
@@ -254,6 +257,7 @@ fn run_config(o: &CosimOptions) -> Result<RunConfig, InputError> {
     // Every communication point is recorded and streamed through the decimator.
     let mut config = RunConfig::new(o.stop_s, o.step_s, o.algorithm);
     config.record_every = 1;
+    config.initial_inputs = o.initial_inputs;
     Ok(config)
 }
 
@@ -350,6 +354,7 @@ fn component_io(
     sources: &[VarRef],
     recording: &Recording,
     algorithm: Algorithm,
+    initial_inputs: InitialInputs,
 ) -> Result<Vec<ComponentIo>, CosimError> {
     let order = system.component_names();
     let stepped = system.gauss_seidel_order();
@@ -369,6 +374,11 @@ fn component_io(
                 values.remove(0);
                 let last = values[values.len() - 1];
                 values.push(last);
+            }
+            if initial_inputs == InitialInputs::Zero
+                && let Some(first) = values.first_mut()
+            {
+                *first = 0.0;
             }
             inputs.push((c.to.variable.clone(), values));
         }
@@ -533,7 +543,13 @@ fn run(
     output.finish();
     let wall_s = started.elapsed().as_secs_f64();
     let io = match &output.full {
-        Some(recording) => component_io(&system, &sources, recording, options.algorithm)?,
+        Some(recording) => component_io(
+            &system,
+            &sources,
+            recording,
+            options.algorithm,
+            options.initial_inputs,
+        )?,
         None => Vec::new(),
     };
     let channels = output.channels;

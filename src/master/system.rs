@@ -50,6 +50,10 @@
 //! every output (the recording at the start time, and the values the first step sets): FMUs that
 //! report in Initialization Mode the outputs they start from (as locogear's do) need no exchange
 //! after it.
+//!
+//! Start convention ([`InitialInputs`], `locogear cosim --initial-inputs`): the above is
+//! `exchanged`, the default. `zero` is fmpy's `simulate_ssp` convention: no exchange in
+//! Initialization Mode, every connected input 0 for the first step (Jacobi, Gauss–Seidel).
 
 use std::time::Instant;
 
@@ -146,6 +150,46 @@ impl std::fmt::Display for Algorithm {
     }
 }
 
+/// What the connected inputs hold at the first communication step (the start convention;
+/// docs/cosimulation.md, "Start conventions").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum InitialInputs {
+    /// The default: connected inputs are exchanged in Initialization Mode in dependency order
+    /// ([`initialization_waves`]) and the first step sets them from the outputs read after
+    /// fmi2ExitInitializationMode, as every later step does.
+    #[default]
+    Exchanged,
+    /// As fmpy's `simulate_ssp`: no exchange in Initialization Mode (the inputs keep their start
+    /// values there), and every connected input is 0 (false for Booleans) for the first step;
+    /// from the second step on the inputs come from the outputs as usual. Jacobi and
+    /// Gauss–Seidel only (the interpolated algorithm has no zero polynomial to pass).
+    Zero,
+}
+
+impl std::str::FromStr for InitialInputs {
+    type Err = InputError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "exchanged" => Ok(Self::Exchanged),
+            "zero" => Ok(Self::Zero),
+            _ => Err(InputError::new(
+                "initial_inputs",
+                s,
+                "must be exchanged or zero",
+            )),
+        }
+    }
+}
+
+impl std::fmt::Display for InitialInputs {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Self::Exchanged => "exchanged",
+            Self::Zero => "zero",
+        })
+    }
+}
+
 /// Time grid and options of one run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RunConfig {
@@ -165,6 +209,8 @@ pub struct RunConfig {
     /// Record every `record_every`-th communication point (1 = all; the start and the stop time
     /// are always recorded), to keep long runs at a fine step within memory.
     pub record_every: usize,
+    /// What the connected inputs hold at the first step.
+    pub initial_inputs: InitialInputs,
 }
 
 impl RunConfig {
@@ -178,6 +224,7 @@ impl RunConfig {
             tolerance: None,
             instance_options: InstanceOptions::default(),
             record_every: 1,
+            initial_inputs: InitialInputs::Exchanged,
         }
     }
 
@@ -660,6 +707,15 @@ impl System {
     /// Instantiate and initialise every component for `config`.
     pub fn start(&self, config: &RunConfig) -> Result<Simulation, MasterError> {
         let points = config.communication_points()?;
+        let zero = config.initial_inputs == InitialInputs::Zero;
+        if zero && config.algorithm == Algorithm::Interpolated {
+            return Err(MasterError::Input(InputError::new(
+                "initial_inputs",
+                config.initial_inputs,
+                "zero needs the jacobi or gauss-seidel algorithm (the interpolated one passes \
+                 the outputs' polynomials, which a zero start does not have)",
+            )));
+        }
         let started = Instant::now();
         let plan = Plan::new(self)?;
         let mut instances = Vec::with_capacity(self.components.len());
@@ -699,11 +755,18 @@ impl System {
             config: *config,
             recording: Recording::default(),
             interpolation: Interpolation::default(),
+            zero_inputs: zero,
         };
         if config.algorithm == Algorithm::Interpolated {
             sim.interpolation = Interpolation::new(self, &sim.plan)?;
         }
-        for wave in initialization_waves(self) {
+        // The zero start (fmpy's simulate_ssp) exchanges nothing in Initialization Mode.
+        let waves = if zero {
+            Vec::new()
+        } else {
+            initialization_waves(self)
+        };
+        for wave in waves {
             for &index in &wave.read {
                 sim.read_outputs(index, true).map_err(MasterError::from)?;
             }
@@ -1020,6 +1083,9 @@ pub struct Simulation {
     timings: Timings,
     /// Leaders, followers and the interpolated connections of [`Algorithm::Interpolated`].
     interpolation: Interpolation,
+    /// [`InitialInputs::Zero`] and the first step not taken yet: every connected input is set
+    /// to 0 instead of its source's output.
+    zero_inputs: bool,
 }
 
 impl Simulation {
@@ -1093,17 +1159,25 @@ impl Simulation {
     fn write_inputs(&mut self, index: usize) -> Result<(), FmuError> {
         let started = Instant::now();
         let (reads, writes) = (&self.plan.reads, &mut self.plan.writes[index]);
-        for (value, slot) in writes.reals.iter_mut().zip(&writes.real_sources) {
-            *value = reads[slot.component].reals[slot.index];
-        }
-        for (i, conversion) in &writes.converted {
-            writes.reals[*i] = conversion.apply(writes.reals[*i]);
-        }
-        for (value, slot) in writes.integers.iter_mut().zip(&writes.integer_sources) {
-            *value = reads[slot.component].integers[slot.index];
-        }
-        for (value, slot) in writes.booleans.iter_mut().zip(&writes.boolean_sources) {
-            *value = reads[slot.component].booleans[slot.index];
+        if self.zero_inputs {
+            // InitialInputs::Zero, first step: 0 whatever the source (no unit conversion: fmpy
+            // sets the connector's 0 as it is).
+            writes.reals.fill(0.0);
+            writes.integers.fill(0);
+            writes.booleans.fill(false);
+        } else {
+            for (value, slot) in writes.reals.iter_mut().zip(&writes.real_sources) {
+                *value = reads[slot.component].reals[slot.index];
+            }
+            for (i, conversion) in &writes.converted {
+                writes.reals[*i] = conversion.apply(writes.reals[*i]);
+            }
+            for (value, slot) in writes.integers.iter_mut().zip(&writes.integer_sources) {
+                *value = reads[slot.component].integers[slot.index];
+            }
+            for (value, slot) in writes.booleans.iter_mut().zip(&writes.boolean_sources) {
+                *value = reads[slot.component].booleans[slot.index];
+            }
         }
         let instance = &mut self.instances[index];
         if !writes.real_vrs.is_empty() {
@@ -1116,10 +1190,17 @@ impl Simulation {
             instance.set_boolean(&writes.boolean_vrs, &writes.booleans)?;
         }
         if !writes.string_vrs.is_empty() {
+            let zero = self.zero_inputs;
             let strings: Vec<&str> = writes
                 .string_sources
                 .iter()
-                .map(|s| reads[s.component].strings[s.index].as_str())
+                .map(|s| {
+                    if zero {
+                        ""
+                    } else {
+                        reads[s.component].strings[s.index].as_str()
+                    }
+                })
                 .collect();
             instance.set_string(&writes.string_vrs, &strings)?;
         }
@@ -1187,6 +1268,7 @@ impl Simulation {
             }
             Algorithm::Interpolated => self.interpolated_step(t, h, recorded).map_err(at)?,
         }
+        self.zero_inputs = false;
         self.next += 1;
         if recorded {
             self.record();

@@ -88,6 +88,7 @@ impl CaseSolver for CosimSolver {
             stop_s: scenario.duration_s,
             crack_depth_mm: Some(scenario.crack.depth_mm),
             sample_rate_hz: scenario.sample_rate_hz,
+            initial_inputs: crate::master::InitialInputs::default(),
             scenario: scenario.clone(),
         };
         let r = crate::cosim::run_cosim(&options, progress).map_err(|e| {

@@ -66,6 +66,7 @@ pub fn run(
                 stop_s: duration_s,
                 crack_depth_mm: Some(crack_depth_mm),
                 sample_rate_hz: sample_hz,
+                initial_inputs: Default::default(),
                 scenario: scenario.clone(),
             };
             let t1 = Instant::now();

@@ -9,8 +9,11 @@
 //!   the wheelset in its rolling direction, force on the pinion centre = motor housing); held over
 //!   each communication step (zero-order hold), or following the Taylor polynomials of the
 //!   derivatives a master sets (canInterpolateInputs; docs/cosimulation.md);
+//! - input `drive[k].airgap_torque`: an external motor model's air-gap torque (TractionMotor),
+//!   the reaction on housing `k` when the Integer parameter `drive.reaction_from_input` is 1;
+//!   ignored when it is 0 (the default, every result as before the input existed);
 //! - outputs `drive[k].motor_torque` (the traction controller's command, applied over the next
-//!   step; its reaction acts on the motor housing here), `drive[k].gear_angle/gear_speed` (the
+//!   step; with `drive.reaction_from_input` = 0 its reaction acts on the motor housing here), `drive[k].gear_angle/gear_speed` (the
 //!   wheelset spin), `drive[k].gear_center_*` and `drive[k].pinion_center_*`: **absolute**
 //!   displacements and velocities from the unloaded geometry at `t = 0` (x includes the rigid
 //!   travel `V t`), exactly the [`crate::drive::DriveInputs`] that
@@ -114,6 +117,11 @@ pub struct LocomotiveTrack {
     pub inputs: [DriveLoads; AXLES],
     /// Derivatives of the drive-load inputs for the next step (fmi2SetRealInputDerivatives).
     input_derivatives: InputDerivatives,
+    /// The inputs `drive[k].airgap_torque` (N m): an external motor's air-gap torque, the
+    /// reaction on housing `k` when `drive.reaction_from_input` = 1.
+    airgap_nm: [f64; AXLES],
+    /// Derivatives of the `drive[k].airgap_torque` inputs for the next step.
+    airgap_derivatives: InputDerivatives,
     run: Option<Run>,
     /// `run` was built in Initialization Mode for the outputs read there
     /// ([`FmuModel::update_initial_outputs`]): a parameter change drops it, the end of
@@ -129,6 +137,10 @@ struct Saved {
     inputs: [DriveLoads; AXLES],
     #[serde(default = "LocomotiveTrack::no_input_derivatives")]
     input_derivatives: InputDerivatives,
+    #[serde(default)]
+    airgap_nm: [f64; AXLES],
+    #[serde(default = "LocomotiveTrack::no_airgap_derivatives")]
+    airgap_derivatives: InputDerivatives,
     run: Option<RunState>,
     #[serde(default)]
     preview: bool,
@@ -140,6 +152,8 @@ impl From<LocomotiveTrack> for Saved {
             params: m.params,
             inputs: m.inputs,
             input_derivatives: m.input_derivatives,
+            airgap_nm: m.airgap_nm,
+            airgap_derivatives: m.airgap_derivatives,
             run: m.run.map(|r| r.saved),
             preview: m.preview,
         }
@@ -156,8 +170,12 @@ impl TryFrom<Saved> for LocomotiveTrack {
                 let shifts = run.saved.window_shifts;
                 run.system.core.track_mut().set_window_shifts(shifts);
                 run.system.drive_loads = s.inputs;
-                for d in &mut run.system.drive_loads {
-                    d.motor_torque_nm = run.saved.applied_torque_nm;
+                for (d, airgap) in run.system.drive_loads.iter_mut().zip(s.airgap_nm) {
+                    d.motor_torque_nm = if s.params.reaction_from_input == 1 {
+                        airgap
+                    } else {
+                        run.saved.applied_torque_nm
+                    };
                 }
                 // One evaluation at the saved state restores the contact snapshot (it depends on
                 // the state only); the integrator's accelerations are kept as saved.
@@ -173,6 +191,8 @@ impl TryFrom<Saved> for LocomotiveTrack {
             params: s.params,
             inputs: s.inputs,
             input_derivatives: s.input_derivatives,
+            airgap_nm: s.airgap_nm,
+            airgap_derivatives: s.airgap_derivatives,
             run,
             preview: s.preview,
         })
@@ -287,15 +307,20 @@ impl Run {
         Self::from_parts(params, system, &s, saved)
     }
 
-    /// Advances from `t` by `h` with sub-steps of at most the internal step, inputs held.
+    /// Advances from `t` by `h` with sub-steps of at most the internal step, inputs held. The
+    /// reaction on each motor housing is the torque command applied over the sub-step, or with
+    /// `drive.reaction_from_input` = 1 the input `drive[k].airgap_torque` (`airgap`, held or
+    /// following its derivatives like the mesh loads).
     fn advance(
         &mut self,
         params: &LocomotiveTrackParams,
         inputs: &[DriveLoads; AXLES],
         derivatives: &InputDerivatives,
+        airgap: (&[f64; AXLES], &InputDerivatives),
         t: f64,
         h: f64,
     ) -> Result<(), ModelError> {
+        let from_input = params.reaction_from_input == 1;
         let RunState {
             zhai,
             controller,
@@ -349,8 +374,14 @@ impl Run {
                 );
             }
             *applied_torque_nm = *pending_torque_nm;
-            for d in &mut system.drive_loads {
-                d.motor_torque_nm = *applied_torque_nm;
+            for (k, d) in system.drive_loads.iter_mut().enumerate() {
+                d.motor_torque_nm = if !from_input {
+                    *applied_torque_nm
+                } else if airgap.1.is_set() {
+                    airgap.1.value(k, airgap.0[k], (i + 1) as f64 * sub)
+                } else {
+                    airgap.0[k]
+                };
             }
             zhai.step(system).map_err(step_failure)?;
             if system.advance_track_window(zhai).map_err(step_failure)? {
@@ -516,6 +547,10 @@ impl LocomotiveTrack {
         InputDerivatives::new(AXLES * LOAD_INPUTS, Self::INPUT_DERIVATIVE_ORDER)
     }
 
+    fn no_airgap_derivatives() -> InputDerivatives {
+        InputDerivatives::new(AXLES, Self::INPUT_DERIVATIVE_ORDER)
+    }
+
     /// Derivative slot of drive-load input `vr`.
     fn load_slot(vr: u32) -> Option<usize> {
         let k = (vr / 100).checked_sub(1)? as usize;
@@ -523,9 +558,19 @@ impl LocomotiveTrack {
         (k < AXLES && (local as usize) < LOAD_INPUTS).then_some(k * LOAD_INPUTS + local as usize)
     }
 
+    /// Drive of the air-gap torque input `vr`, if it is one.
+    fn airgap_drive(vr: u32) -> Option<usize> {
+        let k = (vr / 100).checked_sub(1)? as usize;
+        (k < AXLES && vr == drive_vr(k) + IN_AIRGAP_TORQUE).then_some(k)
+    }
+
     fn set_load_derivative(&mut self, vr: u32, order: u32, value: f64) -> Result<(), ModelError> {
-        let slot = Self::load_slot(vr).ok_or(ModelError::UnknownReference { kind: "Real", vr })?;
-        self.input_derivatives
+        let (derivatives, slot) = match (Self::load_slot(vr), Self::airgap_drive(vr)) {
+            (Some(slot), _) => (&mut self.input_derivatives, slot),
+            (None, Some(k)) => (&mut self.airgap_derivatives, k),
+            _ => return Err(ModelError::UnknownReference { kind: "Real", vr }),
+        };
+        derivatives
             .set(slot, order as usize, value)
             .map_err(|e| ModelError::Failed(format!("input {vr}: {e}")))
     }
@@ -572,6 +617,12 @@ impl LocomotiveTrack {
             let held = self.inputs;
             interpolated_loads(&mut self.inputs, &held, &self.input_derivatives, h);
             self.input_derivatives.clear();
+        }
+        if self.airgap_derivatives.is_set() {
+            for (k, x) in self.airgap_nm.iter_mut().enumerate() {
+                *x = self.airgap_derivatives.value(k, *x, h);
+            }
+            self.airgap_derivatives.clear();
         }
     }
 }
@@ -641,6 +692,8 @@ impl FmuModel for LocomotiveTrack {
             params: LocomotiveTrackParams::default(),
             inputs: [DriveLoads::default(); AXLES],
             input_derivatives: Self::no_input_derivatives(),
+            airgap_nm: [0.0; AXLES],
+            airgap_derivatives: Self::no_airgap_derivatives(),
             run: None,
             preview: false,
         }
@@ -649,6 +702,9 @@ impl FmuModel for LocomotiveTrack {
     fn get_real(&self, vr: u32) -> Result<f64, ModelError> {
         if let Some(x) = parameter::get_real(&PARAMETERS, &self.params, vr) {
             return Ok(x);
+        }
+        if let Some(k) = Self::airgap_drive(vr) {
+            return Ok(self.airgap_nm[k]);
         }
         if let Some(k) = (vr / 100).checked_sub(1).map(|k| k as usize)
             && k < AXLES
@@ -673,6 +729,11 @@ impl FmuModel for LocomotiveTrack {
             if before != parameter::get_real(&PARAMETERS, &self.params, vr) {
                 self.parameter_changed();
             }
+            return Ok(());
+        }
+        if let Some(k) = Self::airgap_drive(vr) {
+            // Read at the next step's sub-steps only (no output depends on it at once).
+            self.airgap_nm[k] = value;
             return Ok(());
         }
         let k = (vr / 100).checked_sub(1).map(|k| k as usize);
@@ -748,7 +809,14 @@ impl FmuModel for LocomotiveTrack {
         let Some(run) = &mut self.run else {
             return Err(ModelError::Failed("do_step before initialisation".into()));
         };
-        run.advance(&self.params, &self.inputs, &self.input_derivatives, t, h)?;
+        run.advance(
+            &self.params,
+            &self.inputs,
+            &self.input_derivatives,
+            (&self.airgap_nm, &self.airgap_derivatives),
+            t,
+            h,
+        )?;
         self.end_interpolation(h);
         Ok(())
     }

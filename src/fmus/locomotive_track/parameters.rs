@@ -58,6 +58,12 @@ pub struct LocomotiveTrackParams {
     /// an FMI Integer). Default 2.
     #[serde(default = "default_contacts_per_wheelset")]
     pub contacts_per_wheelset: i32,
+    /// `drive.reaction_from_input`, 0 or 1 (an FMI Integer): 1 takes the motor-torque reaction on
+    /// each housing from the input `drive[k].airgap_torque` (an external motor model's air-gap
+    /// torque), 0 (the default) from the torque command `drive[k].motor_torque`
+    /// (docs/model.md section 13.4).
+    #[serde(default)]
+    pub reaction_from_input: i32,
 }
 
 fn default_contacts_per_wheelset() -> i32 {
@@ -81,14 +87,15 @@ impl Default for LocomotiveTrackParams {
             track: s.track.clone(),
             contact: s.contact.clone(),
             contacts_per_wheelset: s.contact.contacts_per_wheelset as i32,
+            reaction_from_input: 0,
         }
     }
 }
 
 /// The parameters in modelDescription order: the run and line (1..=9), then the vehicle
-/// (10..=39), the track (40..=54) and the wheel-rail contact (60..=65), each in the order of its
+/// (10..=39), the track (40..=54), the wheel-rail contact (60..=65) and the drive coupling (66), each in the order of its
 /// library struct (docs/model.md sections 5.4, 6.1 and 6.2 give the reference values).
-pub static PARAMETERS: [Parameter<LocomotiveTrackParams>; 60] = [
+pub static PARAMETERS: [Parameter<LocomotiveTrackParams>; 61] = [
     fmu_real! { name: "speed", vr: VR_SPEED, unit: "m/s", scale: One, min: Some(1.0 / 3.6),
     max: Some(400.0 / 3.6), library: [], field: speed_m_s,
     text: "Initial speed (default 27.78 m/s = 100 km/h)" },
@@ -270,6 +277,9 @@ pub static PARAMETERS: [Parameter<LocomotiveTrackParams>; 60] = [
     min: Some(1.0), max: Some(2.0), library: ["contact.contacts_per_wheelset"],
     field: contacts_per_wheelset,
     text: "Wheel-rail contacts lumped into one wheelset: 2 (both wheels, default) or 1 (half vehicle)" },
+    fmu_integer! { name: "drive.reaction_from_input", vr: VR_REACTION_FROM_INPUT,
+    min: Some(0.0), max: Some(1.0), library: [], field: reaction_from_input,
+    text: "Motor-torque reaction on each housing: 0 (default) from the torque command drive[k].motor_torque (a GearTransmission driven by that command); 1 from the input drive[k].airgap_torque (the air-gap torque of an external motor model such as TractionMotor, with its lag and ripple)" },
 ];
 
 /// The parameters' variable-table entries.

@@ -1,6 +1,6 @@
 //! The LocomotiveTrack variables and their value references, by block: parameters 1..=9 (run and
-//! line), 10..=39 (vehicle), 40..=54 (track), 60..=65 (contact); drive
-//! `k` (1-based) from `100 k`: its inputs at `+0..+4`, its outputs at `+10..+20`, the measured
+//! line), 10..=39 (vehicle), 40..=54 (track), 60..=65 (contact), 66 (drive coupling); drive
+//! `k` (1-based) from `100 k`: its inputs at `+0..+5`, its outputs at `+10..+20`, the measured
 //! responses of wheelset/motor `k` at `+30..+35`; the body responses from 1000.
 
 use crate::fmi::Variable;
@@ -39,6 +39,10 @@ pub const VR_TRACK: u32 = 40;
 pub const VR_CONTACT: u32 = 60;
 /// Value reference of `contact.contacts_per_wheelset` (Integer).
 pub const VR_CONTACTS_PER_WHEELSET: u32 = 65;
+/// Value reference of `drive.reaction_from_input` (Integer 0 or 1): whether the motor-torque
+/// reaction on each housing is the input `drive[k].airgap_torque` (1) or the torque command
+/// `drive[k].motor_torque` (0, the default; docs/model.md section 13.4).
+pub const VR_REACTION_FROM_INPUT: u32 = 66;
 
 // Drive blocks from 100.
 
@@ -47,14 +51,20 @@ pub const VR_CONTACTS_PER_WHEELSET: u32 = 65;
 pub const fn drive_vr(k: usize) -> u32 {
     100 * (k as u32 + 1)
 }
-/// Inputs of each drive block (`drive[k].<name>`, at `drive_vr(k) + i`).
-pub const IN_NAMES: [&str; 5] = [
+/// Inputs of each drive block (`drive[k].<name>`, at `drive_vr(k) + i`): the five mesh loads of
+/// a GearTransmission, then the air-gap torque of an external motor model.
+pub const IN_NAMES: [&str; 6] = [
     "gear_force_x",
     "gear_force_z",
     "gear_torque",
     "pinion_force_x",
     "pinion_force_z",
+    "airgap_torque",
 ];
+/// Index in [`IN_NAMES`] (and offset from `drive_vr(k)`) of `drive[k].airgap_torque`: the motor's
+/// air-gap torque T_e (N.m), whose reaction -T_e acts on the housing when
+/// `drive.reaction_from_input` = 1 (ignored otherwise).
+pub const IN_AIRGAP_TORQUE: u32 = 5;
 /// Outputs of each drive block (name, unit, description; at `drive_vr(k) + 10 + i`).
 pub const OUT_NAMES: [(&str, &str, &str); 11] = [
     (
@@ -160,6 +170,8 @@ fn load_inputs_of_dof(vehicle: &Vehicle, dof: usize) -> Vec<String> {
                 &mut d.gear_torque_nm,
                 &mut d.pinion_force_x_n,
                 &mut d.pinion_force_z_n,
+                // the air-gap torque input sets the motor torque whose reaction the housing takes
+                &mut d.motor_torque_nm,
             ][i] = 1.0;
             let mut f = [0.0; BODY_DOFS];
             vehicle.add_external_forces(&loads, &mut f);
@@ -210,7 +222,7 @@ pub fn variables() -> Vec<Variable> {
     for k in 0..AXLES {
         let base = drive_vr(k);
         for (i, name) in IN_NAMES.iter().enumerate() {
-            let unit = if *name == "gear_torque" { "N.m" } else { "N" };
+            let unit = if name.ends_with("torque") { "N.m" } else { "N" };
             vars.push(
                 Variable::input(&format!("drive[{}].{name}", k + 1), base + i as u32)
                     .unit(unit)
@@ -219,7 +231,8 @@ pub fn variables() -> Vec<Variable> {
                         1 => "Mesh force on the gear centre (axle), z",
                         2 => "Mesh torque on the wheelset, rolling direction",
                         3 => "Mesh force on the pinion centre (motor housing), x",
-                        _ => "Mesh force on the pinion centre (motor housing), z",
+                        4 => "Mesh force on the pinion centre (motor housing), z",
+                        _ => "Air-gap torque of an external motor model (TractionMotor airgap_torque); its reaction acts on the housing when drive.reaction_from_input = 1, else unused",
                     }),
             );
         }
