@@ -538,3 +538,77 @@ fn study_system_refuses_a_system_without_the_locomotive() {
         "{err}"
     );
 }
+
+#[test]
+fn the_zero_start_convention_changes_the_first_step_as_fmpy_defines_it() {
+    // osc (x(0) = 0.1 m) -> lag u; the lag x' = (k u + b - x) / T from x(0) = 0 with k = 2,
+    // b = 0.5, T = 0.05 s, stepped exactly (tests/fixtures/c_fmu/first_order.c):
+    // x(h) = xs + (x(0) - xs) e^(-h/T), xs = k u + b with u held over the step.
+    let dir = tempfile::tempdir().unwrap();
+    let mut l = lag("lag", None, 2.0);
+    l.parameter_bindings[0].parameters.push(real("b", 0.5));
+    let ssd = structure(
+        vec![oscillator("osc", 0.1), l],
+        vec![link(("osc", "body.position"), ("lag", "u"))],
+    );
+    let path = write(dir.path(), "start.ssp", &ssd, &[]);
+    let (h, t, k, b) = (0.01, 0.05, 2.0, 0.5);
+    let after_one_step = |u: f64| {
+        let xs = k * u + b;
+        xs + (0.0 - xs) * (-h / t).exp()
+    };
+    let run = |convention: &str| {
+        let (_, rows) = cosim_csv(
+            &path,
+            &[
+                "--algorithm",
+                "jacobi",
+                "--step",
+                "0.01",
+                "--stop",
+                "0.05",
+                "--initial-inputs",
+                convention,
+                "--record",
+                "osc.body.position",
+                "lag.y",
+            ],
+        );
+        rows
+    };
+    let exchanged = run("exchanged");
+    let zero = run("zero");
+    // Exchanged: the first step holds u = osc's position at t = 0 (0.1 m); zero: u = 0.
+    assert_eq!(exchanged[0][1], 0.1);
+    assert!((exchanged[1][2] - after_one_step(0.1)).abs() < 1e-12, "{exchanged:?}");
+    assert!((zero[1][2] - after_one_step(0.0)).abs() < 1e-12, "{zero:?}");
+    assert!((exchanged[1][2] - zero[1][2]).abs() > 0.03, "the conventions must differ");
+    // From the second step on both take u from the outputs: the oscillator (not fed) moves the
+    // same, and the lag's second step starts from its own first-step value.
+    for (a, z) in exchanged.iter().zip(&zero) {
+        assert_eq!(a[1], z[1]);
+    }
+    let u1 = zero[1][1];
+    let xs = k * u1 + b;
+    let second = xs + (zero[1][2] - xs) * (-h / t).exp();
+    assert!((zero[2][2] - second).abs() < 1e-12, "{zero:?}");
+    // The interpolated algorithm has no zero start: refused, naming the option.
+    let err = cosim_refused(&path, &["--initial-inputs", "zero"]);
+    assert!(err.contains("--initial-inputs") && err.contains("jacobi"), "{err}");
+    let err = cosim_refused(&path, &["--algorithm", "jacobi", "--initial-inputs", "none"]);
+    assert!(err.contains("--initial-inputs") && err.contains("none"), "{err}");
+}
+
+#[test]
+fn record_of_an_unknown_variable_is_a_usage_error_naming_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let ssd = structure(vec![oscillator("osc", 0.1)], vec![]);
+    let path = write(dir.path(), "one.ssp", &ssd, &[]);
+    for (name, named) in [
+        ("osc.body.colour", "body.colour"),
+        ("nobody.body.position", "nobody.body.position"),
+    ] {
+        let err = cosim_refused(&path, &["--record", name]);
+        assert!(err.contains(named), "{name}: {err}");
+    }
+}

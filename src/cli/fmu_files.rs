@@ -41,16 +41,23 @@ pub enum FmuCommand {
     List,
     /// Write the locomotive system package (SystemStructure.ssd + LocomotiveTrack.fmu +
     /// GearTransmission.fmu) from the built FMUs; drive 1 healthy unless --crack-depth is given.
+    /// With --motors the 9-component system instead (also TractionMotor.fmu: a motor between
+    /// each drive's torque command and its gear drive).
     System {
-        /// Folder holding LocomotiveTrack.fmu and GearTransmission.fmu.
+        /// Folder holding LocomotiveTrack.fmu and GearTransmission.fmu (and TractionMotor.fmu).
         #[arg(long, default_value = "target/fmu")]
         fmu_dir: PathBuf,
-        /// The package to write.
-        #[arg(long, default_value = "systems/locomotive.ssp")]
-        out: PathBuf,
+        /// The package to write. Default: systems/locomotive.ssp, with --motors
+        /// systems/locomotive-motors.ssp.
+        #[arg(long)]
+        out: Option<PathBuf>,
         /// Crack depth on drive 1's pinion (mm) in the package's parameter set (default 0: healthy).
         #[arg(long, default_value_t = DEFAULT_SYSTEM_CRACK_MM)]
         crack_depth: f64,
+        /// Write LocomotiveTrack + 4 TractionMotor + 4 GearTransmission (docs/model.md section
+        /// 13.4) instead of LocomotiveTrack + 4 GearTransmission.
+        #[arg(long)]
+        motors: bool,
     },
 }
 
@@ -81,10 +88,16 @@ fn write_system(
     fmu_dir: &std::path::Path,
     out: &std::path::Path,
     crack_depth_mm: f64,
+    motors: bool,
 ) -> anyhow::Result<()> {
-    use locogear::cosim::locomotive_ssp::{GEAR_FMU, LOCOMOTIVE_FMU};
+    use locogear::cosim::locomotive_ssp::{GEAR_FMU, LOCOMOTIVE_FMU, MOTOR_FMU};
     locogear::InputError::check_non_negative("crack_depth_mm", crack_depth_mm)?;
-    let ssd = locogear::cosim::locomotive_system(
+    let build = if motors {
+        locogear::cosim::locomotive_ssp::locomotive_motors_system
+    } else {
+        locogear::cosim::locomotive_system
+    };
+    let ssd = build(
         &locogear::simulate::Scenario::default(),
         locogear::fmus::gear_transmission::to_fmu(
             locogear::fmus::gear_transmission::VR_CRACK_DEPTH,
@@ -93,7 +106,12 @@ fn write_system(
     );
     let loco = fmu_dir.join("LocomotiveTrack.fmu");
     let gear = fmu_dir.join("GearTransmission.fmu");
-    for f in [&loco, &gear] {
+    let motor = fmu_dir.join("TractionMotor.fmu");
+    let mut files = vec![(LOCOMOTIVE_FMU, &loco), (GEAR_FMU, &gear)];
+    if motors {
+        files.push((MOTOR_FMU, &motor));
+    }
+    for (_, f) in &files {
         if !f.is_file() {
             return Err(BadInput(format!(
                 "{} is missing: run tools/build-fmus first",
@@ -106,7 +124,9 @@ fn write_system(
         std::fs::create_dir_all(parent)
             .with_context(|| format!("creating {}", parent.display()))?;
     }
-    locogear::master::ssp::write_ssp(out, &ssd, &[(LOCOMOTIVE_FMU, &loco), (GEAR_FMU, &gear)])?;
+    let files: Vec<(&str, &std::path::Path)> =
+        files.iter().map(|(name, f)| (*name, f.as_path())).collect();
+    locogear::master::ssp::write_ssp(out, &ssd, &files)?;
     println!("wrote {}", out.display());
     Ok(())
 }
@@ -149,7 +169,17 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             fmu_dir,
             out,
             crack_depth,
-        } => write_system(&fmu_dir, &out, crack_depth)?,
+            motors,
+        } => {
+            let out = out.unwrap_or_else(|| {
+                PathBuf::from(if motors {
+                    "systems/locomotive-motors.ssp"
+                } else {
+                    "systems/locomotive.ssp"
+                })
+            });
+            write_system(&fmu_dir, &out, crack_depth, motors)?
+        }
     }
     Ok(())
 }

@@ -84,7 +84,8 @@ pub fn open_system(ssp: &Path, budget: &UnpackBudget) -> Result<(SspPackage, Sys
 }
 
 /// `component.variable` as a [`VarRef`] of `system` (the longest component name that matches, so
-/// that a component name may contain dots), checked to exist.
+/// that a component name may contain dots), checked to exist: an unknown component or variable is
+/// an [`InputError`] naming it (exit code 2 at the CLI).
 pub fn resolve(system: &System, name: &str) -> Result<VarRef, CosimError> {
     let mut names = system.component_names();
     names.sort_by_key(|n| std::cmp::Reverse(n.len()));
@@ -106,10 +107,16 @@ pub fn resolve(system: &System, name: &str) -> Result<VarRef, CosimError> {
             )
         })?;
     if system.start_type(&var).is_none() {
-        return Err(master_err(MasterError::UnknownVariable {
-            component: var.component,
-            variable: var.variable,
-        }));
+        // A name the user gave (--record, --set): bad input, not a failure of the run.
+        return Err(InputError::new(
+            "variable",
+            name,
+            format!(
+                "component {:?} has no variable {:?}",
+                var.component, var.variable
+            ),
+        )
+        .into());
     }
     Ok(var)
 }

@@ -164,3 +164,101 @@ def test_oscillator_feeding_the_lag_agrees_with_fmpy(lag_fmu, tmp_path):
         {"resources/Oscillator.fmu": OSCILLATOR, "resources/FirstOrder.fmu": lag_fmu},
     )
     compare(path, tmp_path, ["osc.body.position", "lag.y"])
+
+
+# The 9-component system (issue 13 item 4): LocomotiveTrack + 4 TractionMotor + 4 GearTransmission
+# as tools/build-fmus packages it. fmpy's simulate_ssp starts every connector at 0, exchanges
+# nothing in Initialization Mode and feeds those zeros to the first step: locogear's
+# `--initial-inputs zero` start convention (docs/cosimulation.md, "Start conventions"), compared
+# here at the same algorithm (Jacobi) and step; the issue's bound is 1e-5 relative, point by point.
+MOTORS_SSP = ROOT / "systems" / "locomotive-motors.ssp"
+MOTORS_STEP = 2e-5
+MOTORS_STOP = 0.04
+# Outputs that are not connectors (fmpy records connectors only), exposed by a copy of the package.
+OBSERVED = {
+    "LocomotiveTrack": ["wheelset[1].acc_z", "motor[1].acc_x", "motor[1].acc_z"],
+    "drive1": ["mesh_force"],
+}
+MOTORS_COMPARED = [
+    "LocomotiveTrack.wheelset[1].acc_z",
+    "LocomotiveTrack.motor[1].acc_x",
+    "LocomotiveTrack.motor[1].acc_z",
+    "drive1.mesh_force",
+    "drive1.pinion_force_z",
+    "drive1.pinion_speed",
+    "motor1.airgap_torque",
+    "motor1.stator_frequency",
+    "motor3.airgap_torque",
+]
+
+
+def with_observed_outputs(source, target, extra):
+    """A copy of the package whose components also expose `extra` outputs as (unconnected)
+    connectors; dynamics, connections and bindings are unchanged."""
+    with zipfile.ZipFile(source) as src, zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as dst:
+        for item in src.infolist():
+            data = src.read(item.filename)
+            if item.filename == "SystemStructure.ssd":
+                text = data.decode()
+                for component, names in extra.items():
+                    at = text.index(f'<ssd:Component name="{component}"')
+                    close = text.index("</ssd:Connectors>", at)
+                    added = "".join(f'<ssd:Connector name="{n}" kind="output"/>' for n in names)
+                    text = text[:close] + added + text[close:]
+                data = text.encode()
+            dst.writestr(item, data)
+    return target
+
+
+def test_motors_system_agrees_with_fmpy_under_the_zero_start(tmp_path):
+    for path in (MOTORS_SSP, LOCOGEAR):
+        assert path.is_file(), f"{path} missing: run tools/build-fmus first"
+    observed = with_observed_outputs(MOTORS_SSP, tmp_path / "observed.ssp", OBSERVED)
+    out = tmp_path / "out"
+    args = [str(LOCOGEAR), "cosim", "--ssp", str(observed), "--algorithm", "jacobi"]
+    args += ["--initial-inputs", "zero", "--step", repr(MOTORS_STEP), "--stop", repr(MOTORS_STOP)]
+    args += ["--out", str(out), "--record", *MOTORS_COMPARED]
+    subprocess.run(args, check=True, capture_output=True)
+    with open(out / "responses.csv", newline="") as f:
+        rows = list(csv.reader(f))
+    header = [h.split(" [")[0] for h in rows[0]]
+    data = np.array(rows[1:], dtype=float)
+    ours = {name: data[:, i] for i, name in enumerate(header)}
+    theirs = simulate_ssp(
+        str(observed),
+        stop_time=MOTORS_STOP,
+        step_size=MOTORS_STEP,
+        parameter_set=parameter_set(observed),
+    )
+    # fmpy's row labelled t_n holds the values after the step from t_n: locogear's row at t_n + h.
+    # Its time is accumulated (time += step), so rows are matched by their step index.
+    keys_fmpy = np.round(theirs["time"] / MOTORS_STEP).astype(np.int64) + 1
+    keys_ours = np.round(ours["time"] / MOTORS_STEP).astype(np.int64)
+    common, i_fmpy, i_ours = np.intersect1d(keys_fmpy, keys_ours, return_indices=True)
+    assert len(common) >= round(MOTORS_STOP / MOTORS_STEP) - 1, len(common)
+    for name in MOTORS_COMPARED:
+        a = np.asarray(theirs[name], dtype=float)[i_fmpy]
+        b = ours[name][i_ours]
+        e = np.sqrt(np.mean((a - b) ** 2)) / np.sqrt(np.mean(b**2))
+        print(f"{name}: e = {e:.3e} over {len(common)} points")
+        assert np.sqrt(np.mean(b**2)) > 0, f"{name} is trivial"
+        assert e <= 1e-5, f"{name}: e = {e:.3e}"
+
+
+def test_motors_system_zero_start_is_not_the_exchanged_one(tmp_path):
+    """The comparison above is meaningful only if the start convention matters here: with the
+    default (exchanged) start the first steps differ from fmpy's."""
+    assert MOTORS_SSP.is_file(), f"{MOTORS_SSP} missing: run tools/build-fmus first"
+    runs = {}
+    for convention in ("zero", "exchanged"):
+        out = tmp_path / convention
+        args = [str(LOCOGEAR), "cosim", "--ssp", str(MOTORS_SSP), "--algorithm", "jacobi"]
+        args += ["--initial-inputs", convention, "--step", repr(MOTORS_STEP), "--stop", "0.001"]
+        args += ["--out", str(out), "--record", "drive1.mesh_force"]
+        subprocess.run(args, check=True, capture_output=True)
+        with open(out / "responses.csv", newline="") as f:
+            rows = list(csv.reader(f))
+        runs[convention] = np.array(rows[1:], dtype=float)[:, 1]
+    zero, exchanged = runs["zero"], runs["exchanged"]
+    # After the first step: the zero start fed the drive zero kinematics and torque.
+    assert abs(zero[1] - exchanged[1]) > 1e-3 * abs(exchanged[1]), (zero[1], exchanged[1])

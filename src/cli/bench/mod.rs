@@ -8,6 +8,7 @@ use std::time::Instant;
 mod contact;
 mod cosim;
 mod fmi;
+mod master;
 mod signal;
 mod simulate;
 mod stiffness;
@@ -56,6 +57,26 @@ pub enum BenchWhat {
         /// Output rate of both runs (Hz); 1 / (rate step) must be whole for every step.
         #[arg(long, default_value_t = 2500.0)]
         sample_rate: f64,
+    },
+    /// Cost of the general SSP master per component step (`locogear cosim --ssp FILE --record
+    /// ...`) against the locomotive view (`locogear cosim` on the locomotive), alternating runs,
+    /// medians and their ratio (goal: general within 1.05 times), plus the 9-component system.
+    Master {
+        /// The 5-component system.
+        #[arg(long, default_value = "systems/locomotive.ssp")]
+        ssp: std::path::PathBuf,
+        /// The 9-component system.
+        #[arg(long, default_value = "systems/locomotive-motors.ssp")]
+        motors_ssp: std::path::PathBuf,
+        /// Simulated seconds per run.
+        #[arg(long, default_value_t = 0.2)]
+        duration: f64,
+        /// Alternating runs of each path (1 to 100; the median is printed).
+        #[arg(long, default_value_t = 3, value_parser = crate::cli::limits::count_in(1, 100))]
+        repeats: usize,
+        /// Algorithm.
+        #[arg(long, default_value = "jacobi")]
+        algorithm: String,
     },
     /// Wheel-rail contact forces per call and irregularity look-up / generation.
     Contact,
@@ -113,6 +134,18 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             )
         }
         BenchWhat::Fmi { runs, calls } => fmi::run(runs, calls),
+        BenchWhat::Master {
+            ssp,
+            motors_ssp,
+            duration,
+            repeats,
+            algorithm,
+        } => {
+            let algorithm = algorithm
+                .parse()
+                .map_err(|e| crate::cli::BadInput(format!("--algorithm: {e}")))?;
+            master::run(&ssp, &motors_ssp, duration, repeats, algorithm)
+        }
         BenchWhat::Stiffness(b) => stiffness::run(&b),
         BenchWhat::Track(a) => track::run(a),
         BenchWhat::Signal { repeats } => signal::run(repeats.max(1)),
