@@ -552,7 +552,7 @@ fn the_zero_start_convention_changes_the_first_step_as_fmpy_defines_it() {
         vec![link(("osc", "body.position"), ("lag", "u"))],
     );
     let path = write(dir.path(), "start.ssp", &ssd, &[]);
-    let (h, t, k, b) = (0.01, 0.05, 2.0, 0.5);
+    let (h, t, k, b): (f64, f64, f64, f64) = (0.01, 0.05, 2.0, 0.5);
     let after_one_step = |u: f64| {
         let xs = k * u + b;
         xs + (0.0 - xs) * (-h / t).exp()

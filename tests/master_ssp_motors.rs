@@ -93,8 +93,8 @@ fn every_motor(name: &str, value: f64) -> Vec<String> {
         .collect()
 }
 
-fn run_args(stop_s: f64, record: &[&str]) -> Vec<String> {
-    let mut args: Vec<String> = ["--algorithm", "jacobi", "--stop"]
+fn run_args(algorithm: &str, stop_s: f64, record: &[&str]) -> Vec<String> {
+    let mut args: Vec<String> = ["--algorithm", algorithm, "--stop"]
         .iter()
         .map(|s| s.to_string())
         .collect();
@@ -108,7 +108,11 @@ fn run_args(stop_s: f64, record: &[&str]) -> Vec<String> {
 fn without_lag_and_ripple_the_motors_system_reproduces_the_five_component_one() {
     let dir = tempfile::tempdir().unwrap();
     let stop_s = 0.1;
-    let args = run_args(stop_s, &DRIVE1);
+    // Gauss-Seidel in the torque's order (LocomotiveTrack, motor k, drive k): each drive gets the
+    // demand of the same communication point through its motor, as it gets it directly in the
+    // 5-component system. (Under Jacobi the motor adds one communication step of delay to the
+    // torque path: e = 5 % on wheelset[1].acc_z, measured.)
+    let args = run_args("gauss-seidel", stop_s, &DRIVE1);
     let five = cosim(&system("locomotive.ssp"), &dir.path().join("five"), &args);
     let mut nine_args = args.clone();
     // The lower limit of control.time_constant (docs/model.md section 13.2) and no ripple.
@@ -119,6 +123,13 @@ fn without_lag_and_ripple_the_motors_system_reproduces_the_five_component_one() 
         &system("locomotive-motors.ssp"),
         &dir.path().join("nine"),
         &nine_args,
+    );
+    let order = std::fs::read_to_string(dir.path().join("nine/summary.json")).unwrap();
+    assert!(
+        order.contains(r#""LocomotiveTrack",
+    "motor1",
+    "drive1""#),
+        "{order}"
     );
     let steps = (stop_s / 2e-5).round() as usize;
     assert_eq!(column(&five, "time").len(), steps + 1);
@@ -147,8 +158,8 @@ fn the_inverter_ripple_puts_a_line_at_six_times_the_stator_frequency_on_motor_1(
         "LocomotiveTrack.vehicle.speed",
     ];
     let motors = system("locomotive-motors.ssp");
-    let on = cosim(&motors, &dir.path().join("on"), &run_args(stop_s, &record));
-    let mut off_args = run_args(stop_s, &record);
+    let on = cosim(&motors, &dir.path().join("on"), &run_args("jacobi", stop_s, &record));
+    let mut off_args = run_args("jacobi", stop_s, &record);
     off_args.extend(every_motor("inverter.ripple_6", 0.0));
     off_args.extend(every_motor("inverter.ripple_12", 0.0));
     let off = cosim(&motors, &dir.path().join("off"), &off_args);

@@ -248,6 +248,12 @@ pub fn locomotive_motors_system(scenario: &Scenario, crack_depth_m: f64) -> Syst
 fn system(scenario: &Scenario, crack_depth_m: f64, motors: bool) -> SystemStructure {
     let mut components = vec![locomotive_component(scenario.step_s, motors)];
     for (i, drive) in scenario.drives.iter().enumerate() {
+        // Each motor before its drive: the loop motor <-> drive (rotor speed, air-gap torque) is
+        // opened at the first of them in SSD order, so Gauss-Seidel follows the torque's path,
+        // LocomotiveTrack, motor k, drive k (docs/model.md section 13.4).
+        if motors {
+            components.push(motor_component(i + 1));
+        }
         components.push(drive_component(
             i + 1,
             drive,
@@ -255,9 +261,6 @@ fn system(scenario: &Scenario, crack_depth_m: f64, motors: bool) -> SystemStruct
             scenario.step_s,
             motors,
         ));
-    }
-    if motors {
-        components.extend((1..=DRIVES).map(motor_component));
     }
     let name = if motors {
         "locomotive-motors"

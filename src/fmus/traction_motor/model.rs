@@ -17,7 +17,7 @@
 //! non-zero torque demand the mean torque is seated at the demand (clamped to the characteristic
 //! at the rotor speed then present). A master that starts its connections at zero (fmpy's
 //! `simulate_ssp`) thus gets the trajectory of one that set them before. Until that step the
-//! outputs report the state seated on the current inputs.
+//! outputs report the state seated on the current inputs, in Initialization Mode too.
 
 use serde::{Deserialize, Serialize};
 
@@ -44,9 +44,15 @@ pub struct TractionMotorFmu {
 
 impl TractionMotorFmu {
     /// The motor as it reports now: seated on the current inputs until the first step with a
-    /// non-zero demand (None before initialisation ends).
+    /// non-zero demand. In Initialization Mode (no motor yet) the motor of the parameters set so
+    /// far, seated likewise, so that a master exchanging there (locogear's, in dependency order)
+    /// gets the air-gap torque the run starts from; None while the parameters are invalid (the
+    /// end of initialisation reports why).
     fn reporting(&self) -> Option<TractionMotor> {
-        let mut m = self.motor.clone()?;
+        let mut m = match &self.motor {
+            Some(m) => m.clone(),
+            None => TractionMotor::new(self.params.motor().ok()?).ok()?,
+        };
         if !self.seated {
             m.seat(self.torque_demand_nm, self.rotor_speed_rad_s);
         }
