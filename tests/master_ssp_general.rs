@@ -580,9 +580,15 @@ fn the_zero_start_convention_changes_the_first_step_as_fmpy_defines_it() {
     let zero = run("zero");
     // Exchanged: the first step holds u = osc's position at t = 0 (0.1 m); zero: u = 0.
     assert_eq!(exchanged[0][1], 0.1);
-    assert!((exchanged[1][2] - after_one_step(0.1)).abs() < 1e-12, "{exchanged:?}");
+    assert!(
+        (exchanged[1][2] - after_one_step(0.1)).abs() < 1e-12,
+        "{exchanged:?}"
+    );
     assert!((zero[1][2] - after_one_step(0.0)).abs() < 1e-12, "{zero:?}");
-    assert!((exchanged[1][2] - zero[1][2]).abs() > 0.03, "the conventions must differ");
+    assert!(
+        (exchanged[1][2] - zero[1][2]).abs() > 0.03,
+        "the conventions must differ"
+    );
     // From the second step on both take u from the outputs: the oscillator (not fed) moves the
     // same, and the lag's second step starts from its own first-step value.
     for (a, z) in exchanged.iter().zip(&zero) {
@@ -594,9 +600,18 @@ fn the_zero_start_convention_changes_the_first_step_as_fmpy_defines_it() {
     assert!((zero[2][2] - second).abs() < 1e-12, "{zero:?}");
     // The interpolated algorithm has no zero start: refused, naming the option.
     let err = cosim_refused(&path, &["--initial-inputs", "zero"]);
-    assert!(err.contains("--initial-inputs") && err.contains("jacobi"), "{err}");
-    let err = cosim_refused(&path, &["--algorithm", "jacobi", "--initial-inputs", "none"]);
-    assert!(err.contains("--initial-inputs") && err.contains("none"), "{err}");
+    assert!(
+        err.contains("--initial-inputs") && err.contains("jacobi"),
+        "{err}"
+    );
+    let err = cosim_refused(
+        &path,
+        &["--algorithm", "jacobi", "--initial-inputs", "none"],
+    );
+    assert!(
+        err.contains("--initial-inputs") && err.contains("none"),
+        "{err}"
+    );
 }
 
 #[test]

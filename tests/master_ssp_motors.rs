@@ -63,8 +63,7 @@ fn cosim(ssp: &Path, out: &Path, args: &[String]) -> Vec<(String, Vec<f64>)> {
         .split(',')
         .map(|h| h.split(" [").next().unwrap_or(h).to_string())
         .collect();
-    let mut columns: Vec<(String, Vec<f64>)> =
-        names.into_iter().map(|n| (n, Vec::new())).collect();
+    let mut columns: Vec<(String, Vec<f64>)> = names.into_iter().map(|n| (n, Vec::new())).collect();
     for line in lines {
         for ((_, c), x) in columns.iter_mut().zip(line.split(',')) {
             c.push(x.parse().unwrap());
@@ -110,8 +109,7 @@ fn without_lag_and_ripple_the_motors_system_reproduces_the_five_component_one() 
     let stop_s = 0.1;
     // Gauss-Seidel in the torque's order (LocomotiveTrack, motor k, drive k): each drive gets the
     // demand of the same communication point through its motor, as it gets it directly in the
-    // 5-component system. (Under Jacobi the motor adds one communication step of delay to the
-    // torque path: e = 5 % on wheelset[1].acc_z, measured.)
+    // 5-component system (under Jacobi the motor would add one communication step of delay).
     let args = run_args("gauss-seidel", stop_s, &DRIVE1);
     let five = cosim(&system("locomotive.ssp"), &dir.path().join("five"), &args);
     let mut nine_args = args.clone();
@@ -126,9 +124,11 @@ fn without_lag_and_ripple_the_motors_system_reproduces_the_five_component_one() 
     );
     let order = std::fs::read_to_string(dir.path().join("nine/summary.json")).unwrap();
     assert!(
-        order.contains(r#""LocomotiveTrack",
+        order.contains(
+            r#""LocomotiveTrack",
     "motor1",
-    "drive1""#),
+    "drive1""#
+        ),
         "{order}"
     );
     let steps = (stop_s / 2e-5).round() as usize;
@@ -144,7 +144,10 @@ fn without_lag_and_ripple_the_motors_system_reproduces_the_five_component_one() 
     // Not trivially equal: the motors are in the torque path (a one-step lag of the demand).
     let a = column(&nine, "drive1.mesh_force");
     let b = column(&five, "drive1.mesh_force");
-    assert!(a.iter().zip(b).any(|(x, y)| x != y), "the two systems ran the same model");
+    assert!(
+        a.iter().zip(b).any(|(x, y)| x != y),
+        "the two systems ran the same model"
+    );
 }
 
 #[test]
@@ -158,7 +161,11 @@ fn the_inverter_ripple_puts_a_line_at_six_times_the_stator_frequency_on_motor_1(
         "LocomotiveTrack.vehicle.speed",
     ];
     let motors = system("locomotive-motors.ssp");
-    let on = cosim(&motors, &dir.path().join("on"), &run_args("jacobi", stop_s, &record));
+    let on = cosim(
+        &motors,
+        &dir.path().join("on"),
+        &run_args("jacobi", stop_s, &record),
+    );
     let mut off_args = run_args("jacobi", stop_s, &record);
     off_args.extend(every_motor("inverter.ripple_6", 0.0));
     off_args.extend(every_motor("inverter.ripple_12", 0.0));
@@ -175,7 +182,10 @@ fn the_inverter_ripple_puts_a_line_at_six_times_the_stator_frequency_on_motor_1(
     let t_max = 1.2e6 / (60.0 / 3.6 / 0.625 * ratio);
     let f_s = 2.0 * omega_r / std::f64::consts::TAU + 1.5 * torque / t_max;
     let predicted = 6.0 * f_s;
-    assert!((predicted - 445.0).abs() < 1.0, "docs/model.md: 445 Hz, got {predicted}");
+    assert!(
+        (predicted - 445.0).abs() < 1.0,
+        "docs/model.md: 445 Hz, got {predicted}"
+    );
     // The motor's own stator frequency agrees with the prediction (the speed is held).
     let fs_run = column(&on, "motor1.stator_frequency");
     let fs_mean = fs_run.iter().sum::<f64>() / fs_run.len() as f64;

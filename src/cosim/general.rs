@@ -16,8 +16,7 @@ use crate::InputError;
 use crate::master::ssp::{SspError, SspPackage};
 use crate::master::{
     Algorithm, Causality, InitialInputs, MasterError, Recording, RunConfig, RunResult, Simulation,
-    System,
-    UnpackBudget, Value, VarRef, VarType,
+    System, UnpackBudget, Value, VarRef, VarType,
 };
 use crate::simulate::ChannelSink;
 

@@ -332,20 +332,43 @@ mod tests {
         let incoming = |element: &str, connector: &str| -> Vec<String> {
             sys.connections
                 .iter()
-                .filter(|x| x.end_element.as_deref() == Some(element) && x.end_connector == connector)
-                .map(|x| format!("{}.{}", x.start_element.as_deref().unwrap_or(""), x.start_connector))
+                .filter(|x| {
+                    x.end_element.as_deref() == Some(element) && x.end_connector == connector
+                })
+                .map(|x| {
+                    format!(
+                        "{}.{}",
+                        x.start_element.as_deref().unwrap_or(""),
+                        x.start_connector
+                    )
+                })
                 .collect()
         };
         for c in &sys.components {
             for input in c.connectors.iter().filter(|x| x.kind == "input") {
-                assert_eq!(incoming(&c.name, &input.name).len(), 1, "{}.{}", c.name, input.name);
+                assert_eq!(
+                    incoming(&c.name, &input.name).len(),
+                    1,
+                    "{}.{}",
+                    c.name,
+                    input.name
+                );
             }
         }
         for k in 1..=DRIVES {
             let (drive, motor) = (drive_name(k), motor_name(k));
-            assert_eq!(incoming(&motor, "torque_demand"), vec![format!("LocomotiveTrack.drive[{k}].motor_torque")]);
-            assert_eq!(incoming(&motor, "rotor_speed"), vec![format!("{drive}.pinion_speed")]);
-            assert_eq!(incoming(&drive, "motor_torque"), vec![format!("{motor}.airgap_torque")]);
+            assert_eq!(
+                incoming(&motor, "torque_demand"),
+                vec![format!("LocomotiveTrack.drive[{k}].motor_torque")]
+            );
+            assert_eq!(
+                incoming(&motor, "rotor_speed"),
+                vec![format!("{drive}.pinion_speed")]
+            );
+            assert_eq!(
+                incoming(&drive, "motor_torque"),
+                vec![format!("{motor}.airgap_torque")]
+            );
             assert_eq!(
                 incoming(LOCOMOTIVE, &format!("drive[{k}].airgap_torque")),
                 vec![format!("{motor}.airgap_torque")]
@@ -355,10 +378,17 @@ mod tests {
         let plain = locomotive_system(&Scenario::default(), 0.0);
         for c in &plain.system.connections {
             // the only connection that ends at a drive's motor_torque is the command
-            assert_eq!(sys.connections.contains(c), c.end_connector != "motor_torque", "{c:?}");
+            assert_eq!(
+                sys.connections.contains(c),
+                c.end_connector != "motor_torque",
+                "{c:?}"
+            );
         }
         let loco = &sys.components[0].parameter_bindings[0].parameters;
-        assert!(loco.iter().any(|p| p.name == "drive.reaction_from_input" && p.value == Value::Integer(1)));
+        assert!(
+            loco.iter()
+                .any(|p| p.name == "drive.reaction_from_input" && p.value == Value::Integer(1))
+        );
     }
 
     #[test]

@@ -31,8 +31,8 @@ pub use model_description::{Causality, Initial, ModelDescription, ScalarVariable
 pub mod system;
 
 pub use system::{
-    Algorithm, Channel, ComponentTiming, Connection, InitialInputs, InitializationWave, MasterError,
-    Recording,
-    RunConfig, RunResult, Simulation, System, Timings, VarRef, initialization_waves,
+    Algorithm, Channel, ComponentTiming, Connection, InitialInputs, InitializationWave,
+    MasterError, Recording, RunConfig, RunResult, Simulation, System, Timings, VarRef,
+    initialization_waves,
 };
 pub mod ssp;

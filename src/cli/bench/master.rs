@@ -81,7 +81,9 @@ pub fn run(
         let g = general(ssp, duration_s, algorithm)?;
         gen_us.push(per_component_step_us(&g));
         gen_master.push(100.0 * g.master_share());
-        nine.push(per_component_step_us(&general(motors_ssp, duration_s, algorithm)?));
+        nine.push(per_component_step_us(&general(
+            motors_ssp, duration_s, algorithm,
+        )?));
     }
     let (v, g) = (median(view), median(gen_us));
     println!(
@@ -99,10 +101,7 @@ pub fn run(
         ssp.display(),
         median(gen_master)
     );
-    println!(
-        "  ratio general / view = {:.3} (goal <= 1.05)",
-        g / v
-    );
+    println!("  ratio general / view = {:.3} (goal <= 1.05)", g / v);
     println!(
         "  general --ssp run ({}, 9 components): {:.2} us per component step",
         motors_ssp.display(),
