@@ -15,8 +15,8 @@ use super::run::{CosimControl, CosimError};
 use crate::InputError;
 use crate::master::ssp::{SspError, SspPackage};
 use crate::master::{
-    Algorithm, Causality, MasterError, Recording, RunConfig, RunResult, Simulation, System,
-    UnpackBudget, Value, VarRef, VarType,
+    Algorithm, Causality, InitialInputs, MasterError, Recording, RunConfig, RunResult, Simulation,
+    System, UnpackBudget, Value, VarRef, VarType,
 };
 use crate::simulate::ChannelSink;
 
@@ -48,6 +48,8 @@ pub struct SystemRunOptions {
     pub record: Vec<String>,
     /// Start values (`component.variable`, value) set after the package's bindings.
     pub start_values: Vec<(String, Value)>,
+    /// What the connected inputs hold at the first step (the master's start convention).
+    pub initial_inputs: InitialInputs,
 }
 
 /// Figures of a general run.
@@ -81,7 +83,8 @@ pub fn open_system(ssp: &Path, budget: &UnpackBudget) -> Result<(SspPackage, Sys
 }
 
 /// `component.variable` as a [`VarRef`] of `system` (the longest component name that matches, so
-/// that a component name may contain dots), checked to exist.
+/// that a component name may contain dots), checked to exist: an unknown component or variable is
+/// an [`InputError`] naming it (exit code 2 at the CLI).
 pub fn resolve(system: &System, name: &str) -> Result<VarRef, CosimError> {
     let mut names = system.component_names();
     names.sort_by_key(|n| std::cmp::Reverse(n.len()));
@@ -103,10 +106,16 @@ pub fn resolve(system: &System, name: &str) -> Result<VarRef, CosimError> {
             )
         })?;
     if system.start_type(&var).is_none() {
-        return Err(master_err(MasterError::UnknownVariable {
-            component: var.component,
-            variable: var.variable,
-        }));
+        // A name the user gave (--record, --set): bad input, not a failure of the run.
+        return Err(InputError::new(
+            "variable",
+            name,
+            format!(
+                "component {:?} has no variable {:?}",
+                var.component, var.variable
+            ),
+        )
+        .into());
     }
     Ok(var)
 }
@@ -279,7 +288,8 @@ pub fn prepare(
     }
     let step_s = step_of(&system, options)?;
     let stop_s = options.stop_s.or(package.ssd.stop_time_s).unwrap_or(1.0);
-    let config = run_config(stop_s, step_s, options.algorithm, options.sample_rate_hz)?;
+    let mut config = run_config(stop_s, step_s, options.algorithm, options.sample_rate_hz)?;
+    config.initial_inputs = options.initial_inputs;
     Ok(PreparedRun {
         _package: package,
         system,

@@ -33,7 +33,8 @@ pub use model_description::{
 pub mod system;
 
 pub use system::{
-    Algorithm, Channel, ComponentTiming, Connection, InitializationWave, MasterError, Recording,
-    RunConfig, RunResult, Simulation, System, Timings, VarRef, initialization_waves,
+    Algorithm, Channel, ComponentTiming, Connection, InitialInputs, InitializationWave,
+    MasterError, Recording, RunConfig, RunResult, Simulation, System, Timings, VarRef,
+    initialization_waves,
 };
 pub mod ssp;

@@ -69,6 +69,7 @@ pub fn run(
                 stop_s: duration_s,
                 crack_depth_mm: Some(crack_depth_mm),
                 sample_rate_hz: sample_hz,
+                initial_inputs: Default::default(),
                 scenario: scenario.clone(),
             };
             let factor = decimation_factor("bench.sample_hz", sample_hz, step_s)?;
