@@ -348,6 +348,7 @@ fn a_co_simulation_hands_its_rows_over_as_it_runs() {
         crack_depth_mm: Some(CRACK_MM),
         sample_rate_hz: 5_000.0,
         scenario: Scenario::default(),
+        initial_inputs: Default::default(),
     };
     let (steps, factor) = (1000usize, 10usize);
     let delay = Decimator::new(factor, 1).unwrap().delay();
