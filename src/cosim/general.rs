@@ -195,8 +195,8 @@ pub fn run_config(
 }
 
 /// Steps `sim` to the end under `control`, reporting progress (0..1) and handing every new
-/// recorded row to `on_row` (the recording so far; its last sample is the new row), the
-/// initial one included.
+/// recorded row to `on_row` (the recording then holds that row as its last sample; the rows
+/// handed over are dropped from it), the initial one included.
 pub fn step_through(
     mut sim: Simulation,
     control: &CosimControl<'_>,
@@ -205,10 +205,17 @@ pub fn step_through(
 ) -> Result<RunResult, CosimError> {
     let steps = sim.step_count().max(1) as f64;
     let mut done = 0.0;
-    let mut rows = sim.recording().time_s.len();
-    if rows > 0 {
-        on_row(sim.recording())?;
-    }
+    // Each row is handed over, then dropped from the recording, so that a run of any length
+    // holds one row (issue 12 item 3); the recording of the result is empty.
+    let mut scratch = Vec::new();
+    let mut hand_over = |sim: &mut Simulation| -> Result<(), CosimError> {
+        if !sim.recording().time_s.is_empty() {
+            on_row(sim.recording())?;
+            let _ = sim.drain_recording(&mut scratch, |_, _| Ok::<(), ()>(()));
+        }
+        Ok(())
+    };
+    hand_over(&mut sim)?;
     loop {
         if (control.cancelled)() {
             return Err(CosimError::Cancelled { at_s: sim.time_s() });
@@ -216,11 +223,7 @@ pub fn step_through(
         if !sim.step().map_err(master_err)? {
             break;
         }
-        let now = sim.recording().time_s.len();
-        if now > rows {
-            rows = now;
-            on_row(sim.recording())?;
-        }
+        hand_over(&mut sim)?;
         done += 1.0;
         progress(done / steps);
     }
