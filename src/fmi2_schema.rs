@@ -130,7 +130,7 @@ impl Default for Variability {
 /// assumes when the attribute is omitted (FMI 2.0.5 section 2.2.7, the table of cases A to E).
 /// `None`: the combination itself is not allowed (e.g. a constant input).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct InitialRule {
+pub(crate) struct InitialRule {
     /// The allowed values; empty where the attribute must be omitted (inputs, independent).
     pub allowed: &'static [Initial],
     /// The value meant when the attribute is omitted (`None` where it must be omitted).
@@ -178,7 +178,7 @@ impl InitialRule {
 
 /// Why a variable's attributes break the FMI 2.0 rules.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-pub enum SchemaError {
+pub(crate) enum SchemaError {
     /// causality x variability is not in the standard's table.
     #[error("causality {causality} with variability {variability} is not allowed")]
     Combination {
@@ -212,7 +212,7 @@ pub enum SchemaError {
 /// Checks causality x variability x initial against the standard's table; `initial: None`
 /// means the attribute is omitted (legal wherever the combination is, the default then applies).
 /// Returns the effective `initial` (the given one or the default).
-pub fn check_combination(
+pub(crate) fn check_combination(
     causality: Causality,
     variability: Variability,
     initial: Option<Initial>,
@@ -233,7 +233,7 @@ pub fn check_combination(
 }
 
 /// Checks that only Real variables are continuous or independent (FMI 2.0.5 section 2.2.7).
-pub fn check_type(
+pub(crate) fn check_type(
     var_type: VarType,
     causality: Causality,
     variability: Variability,
@@ -270,7 +270,7 @@ pub struct VariableClass {
 impl VariableClass {
     /// Checks the class against the standard's rules ([`check_combination`], [`check_type`]);
     /// returns the effective `initial` (the given one or the default).
-    pub fn check(&self) -> Result<Option<Initial>, SchemaError> {
+    pub(crate) fn check(&self) -> Result<Option<Initial>, SchemaError> {
         let initial = check_combination(self.causality, self.variability, self.initial)?;
         check_type(self.var_type, self.causality, self.variability)?;
         Ok(initial)
@@ -328,7 +328,7 @@ impl Value {
     }
 
     /// The value as the text of an XML attribute (round-trips through [`Value::parse`]).
-    pub fn to_xml_text(&self) -> String {
+    pub(crate) fn to_xml_text(&self) -> String {
         match self {
             Self::Real(v) => xs_double_text(*v),
             Self::Integer(v) => v.to_string(),
@@ -340,7 +340,7 @@ impl Value {
 
 /// An xs:double as text: the shortest text that parses back to the same f64 (`{:?}`), and
 /// `INF`, `-INF`, `NaN` as the schema spells them.
-pub fn xs_double_text(x: f64) -> String {
+pub(crate) fn xs_double_text(x: f64) -> String {
     if x.is_nan() {
         "NaN".into()
     } else if x.is_infinite() {

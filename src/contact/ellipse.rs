@@ -52,7 +52,7 @@ impl EllipseShape {
     /// contact modulus `e_star_pa = E*` (Pa).
     ///
     /// Returns `None` when an input is not finite and positive.
-    pub fn new(curvature_sum_x: f64, curvature_sum_y: f64, e_star_pa: f64) -> Option<Self> {
+    pub(crate) fn new(curvature_sum_x: f64, curvature_sum_y: f64, e_star_pa: f64) -> Option<Self> {
         let valid = |v: f64| v.is_finite() && v > 0.0;
         if !(valid(curvature_sum_x) && valid(curvature_sum_y) && valid(e_star_pa)) {
             return None;

@@ -43,7 +43,7 @@ const C11_B_OVER_A: [[f64; 3]; 10] = [
 ];
 
 /// Smallest axis ratio covered by the table.
-pub const MIN_AXIS_RATIO: f64 = 0.1;
+pub(crate) const MIN_AXIS_RATIO: f64 = 0.1;
 
 /// Kalker's `C11` for the contact ellipse with rolling-direction semi-axis `a` and lateral semi-axis
 /// `b` (any common unit; only the ratio matters) and Poisson's ratio `poisson` (common to both

@@ -89,11 +89,6 @@ impl ContactModel {
         })
     }
 
-    /// Zhai's Hertz constant `G = 4.57e-8 R^-0.149` (m/N^(2/3)).
-    pub fn hertz_constant(&self) -> f64 {
-        self.hertz_g
-    }
-
     /// Kalker's `C11` for the contact ellipse of these radii (-; load independent).
     pub fn kalker_c11(&self) -> f64 {
         self.c11
@@ -109,13 +104,13 @@ impl ContactModel {
     /// Linearised normal stiffness of one contact at the static load `load_n`:
     /// `k = 1.5 P^(1/3) / G` (N/m).
     #[inline]
-    pub fn normal_stiffness_n_per_m(&self, load_n: f64) -> f64 {
+    pub(crate) fn normal_stiffness_n_per_m(&self, load_n: f64) -> f64 {
         hertz_stiffness_at_load(load_n, self.hertz_g)
     }
 
     /// Static compression of one contact under `load_n`: `dz = G P^(2/3)` (m).
     #[inline]
-    pub fn static_compression_m(&self, load_n: f64) -> f64 {
+    pub(crate) fn static_compression_m(&self, load_n: f64) -> f64 {
         hertz_compression_m(load_n, self.hertz_g)
     }
 
@@ -128,14 +123,14 @@ impl ContactModel {
     /// Kalker's longitudinal creep coefficient of one contact `f11 = G_shear a b C11` (N) under
     /// the normal load `load_n` (N); scales as `load^(2/3)`.
     #[inline]
-    pub fn creep_coefficient_n(&self, load_n: f64) -> f64 {
+    pub(crate) fn creep_coefficient_n(&self, load_n: f64) -> f64 {
         self.f11_per_n23 * load_n.max(0.0).cbrt().powi(2)
     }
 
     /// Longitudinal creepage `xi = (v_x - omega R) / sqrt(v_x^2 + v_ref^2)` (-) of a wheel with
     /// forward speed `v_x_m_s` (m/s) and spin `omega_rad_s` (rad/s, positive rolling forward).
     #[inline]
-    pub fn creepage(&self, v_x_m_s: f64, omega_rad_s: f64) -> f64 {
+    pub(crate) fn creepage(&self, v_x_m_s: f64, omega_rad_s: f64) -> f64 {
         longitudinal_creepage(
             v_x_m_s,
             omega_rad_s,
@@ -147,30 +142,23 @@ impl ContactModel {
     /// Saturated creep force on one wheel (N, +x forward; positive in traction where `xi < 0`):
     /// Shen-Hedrick-Elkins applied to Kalker's `-f11 xi` with the limit `mu N`; 0 for `load_n <= 0`.
     #[inline]
-    pub fn creep_force_n(&self, load_n: f64, creepage: f64) -> f64 {
+    pub(crate) fn creep_force_n(&self, load_n: f64, creepage: f64) -> f64 {
         let linear = -self.creep_coefficient_n(load_n) * creepage;
         shen_hedrick_elkins(linear, self.mu * load_n)
     }
 
-    /// Small-creepage "damping" of one contact against the slip velocity `v_x - omega R`:
-    /// `f11 / sqrt(v^2 + v_ref^2)` (N s/m). For explicit step-size checks on the wheelset spin
-    /// (rate `c R^2 / J`) and longitudinal motion (rate `c / m`).
-    pub fn creep_slip_damping_n_s_per_m(&self, load_n: f64, speed_m_s: f64) -> f64 {
-        self.creep_coefficient_n(load_n) / speed_m_s.hypot(self.reference_speed_m_s)
-    }
-
     /// Adhesion coefficient mu (-).
-    pub fn adhesion_coefficient(&self) -> f64 {
+    pub(crate) fn adhesion_coefficient(&self) -> f64 {
         self.mu
     }
 
     /// Wheel rolling radius R (m).
-    pub fn wheel_radius_m(&self) -> f64 {
+    pub(crate) fn wheel_radius_m(&self) -> f64 {
         self.wheel_radius_m
     }
 
     /// Number of contacts lumped in one wheelset.
-    pub fn contacts_per_wheelset(&self) -> f64 {
+    pub(crate) fn contacts_per_wheelset(&self) -> f64 {
         self.contacts
     }
 
@@ -182,7 +170,7 @@ impl ContactModel {
 
     /// Linearised normal stiffness of one wheelset carrying the total static load
     /// `wheelset_load_n` (N/m): the contacts in parallel, each at `load / contacts`.
-    pub fn wheelset_normal_stiffness_n_per_m(&self, wheelset_load_n: f64) -> f64 {
+    pub(crate) fn wheelset_normal_stiffness_n_per_m(&self, wheelset_load_n: f64) -> f64 {
         self.contacts * self.normal_stiffness_n_per_m(wheelset_load_n / self.contacts)
     }
 
@@ -194,7 +182,7 @@ impl ContactModel {
     /// Saturated creep force on one wheelset (N, +x forward) for the total normal force
     /// `wheelset_load_n` (N) and the creepage `creepage` (-).
     #[inline]
-    pub fn wheelset_creep_force_n(&self, wheelset_load_n: f64, creepage: f64) -> f64 {
+    pub(crate) fn wheelset_creep_force_n(&self, wheelset_load_n: f64, creepage: f64) -> f64 {
         self.contacts * self.creep_force_n(wheelset_load_n / self.contacts, creepage)
     }
 

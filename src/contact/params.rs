@@ -53,7 +53,7 @@ impl Default for ContactParams {
 
 impl ContactParams {
     /// Check every field; errors name the field (prefixed `contact.`), the value and the limit.
-    pub fn validate(&self) -> Result<(), InputError> {
+    pub(crate) fn validate(&self) -> Result<(), InputError> {
         InputError::check_range("contact.wheel_radius_m", self.wheel_radius_m, 0.1, 2.0)?;
         InputError::check_positive(
             "contact.rail_head_transverse_radius_m",
@@ -82,12 +82,12 @@ impl ContactParams {
     }
 
     /// Shear modulus `G = E / (2 (1 + nu))` (Pa).
-    pub fn shear_modulus_pa(&self) -> f64 {
+    pub(crate) fn shear_modulus_pa(&self) -> f64 {
         self.young_modulus_pa / (2.0 * (1.0 + self.poisson_ratio))
     }
 
     /// Contact modulus `E* = E / (2 (1 - nu^2))` (Pa) of two bodies of the same steel.
-    pub fn contact_modulus_pa(&self) -> f64 {
+    pub(crate) fn contact_modulus_pa(&self) -> f64 {
         self.young_modulus_pa / (2.0 * (1.0 - self.poisson_ratio * self.poisson_ratio))
     }
 }

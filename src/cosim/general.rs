@@ -85,7 +85,7 @@ pub fn open_system(ssp: &Path, budget: &UnpackBudget) -> Result<(SspPackage, Sys
 /// `component.variable` as a [`VarRef`] of `system` (the longest component name that matches, so
 /// that a component name may contain dots), checked to exist: an unknown component or variable is
 /// an [`InputError`] naming it (exit code 2 at the CLI).
-pub fn resolve(system: &System, name: &str) -> Result<VarRef, CosimError> {
+pub(crate) fn resolve(system: &System, name: &str) -> Result<VarRef, CosimError> {
     let mut names = system.component_names();
     names.sort_by_key(|n| std::cmp::Reverse(n.len()));
     let var = names
@@ -122,7 +122,7 @@ pub fn resolve(system: &System, name: &str) -> Result<VarRef, CosimError> {
 
 /// The columns of `names` (`component.variable`), or of every numeric output of every component
 /// (SSD order, then modelDescription order) when `names` is empty.
-pub fn columns(system: &System, names: &[String]) -> Result<Vec<Column>, CosimError> {
+pub(crate) fn columns(system: &System, names: &[String]) -> Result<Vec<Column>, CosimError> {
     let column = |var: VarRef| {
         let unit = system
             .unit_of(&var)
@@ -154,7 +154,7 @@ pub fn columns(system: &System, names: &[String]) -> Result<Vec<Column>, CosimEr
 }
 
 /// Every communication point, or every n-th for `sample_rate_hz` (1 / (rate step) must be whole).
-pub fn run_config(
+pub(crate) fn run_config(
     stop_s: f64,
     step_s: f64,
     algorithm: Algorithm,
@@ -197,7 +197,7 @@ pub fn run_config(
 /// Steps `sim` to the end under `control`, reporting progress (0..1) and handing every new
 /// recorded row to `on_row` (the recording then holds that row as its last sample; the rows
 /// handed over are dropped from it), the initial one included.
-pub fn step_through(
+pub(crate) fn step_through(
     mut sim: Simulation,
     control: &CosimControl<'_>,
     progress: &mut dyn FnMut(f64),

@@ -27,10 +27,10 @@ pub const DRIVES: usize = 4;
 
 /// Variables that LocomotiveTrack's drive `k` sends to GearTransmission: all eleven inputs of
 /// the drive FMU (same name on both sides, `drive[k].` prefixed on the locomotive side).
-pub const TO_DRIVE: [&str; 11] = gt::INPUT_NAMES;
+pub(crate) const TO_DRIVE: [&str; 11] = gt::INPUT_NAMES;
 
 /// Variables that GearTransmission sends back to LocomotiveTrack's drive `k`.
-pub const FROM_DRIVE: [&str; 5] = [
+pub(crate) const FROM_DRIVE: [&str; 5] = [
     "gear_force_x",
     "gear_force_z",
     "gear_torque",
@@ -44,17 +44,17 @@ pub fn drive_name(k: usize) -> String {
 }
 
 /// Instance name of drive `k`'s traction motor (1-based) in the motors' system.
-pub fn motor_name(k: usize) -> String {
+pub(crate) fn motor_name(k: usize) -> String {
     format!("motor{k}")
 }
 
 /// Outputs of a TractionMotor exposed as connectors of the motors' system (the air-gap torque
 /// feeds its drive and LocomotiveTrack; the stator frequency and power are there to be recorded,
 /// e.g. by fmpy's simulate_ssp, which records connectors only).
-pub const MOTOR_OUTPUTS: [&str; 3] = ["airgap_torque", "stator_frequency", "power"];
+pub(crate) const MOTOR_OUTPUTS: [&str; 3] = ["airgap_torque", "stator_frequency", "power"];
 
 /// Name of drive `k`'s variable `var` on the locomotive side, e.g. `drive[1].gear_torque`.
-pub fn locomotive_drive_var(k: usize, var: &str) -> String {
+pub(crate) fn locomotive_drive_var(k: usize, var: &str) -> String {
     format!("drive[{k}].{var}")
 }
 

@@ -25,7 +25,10 @@ pub struct LineOfAction {
 impl LineOfAction {
     /// Line of action for a line of centres at `line_of_centres_rad` and pressure angle
     /// `pressure_angle_rad` (working pressure angle of the pair).
-    pub fn new(line_of_centres_rad: f64, pressure_angle_rad: f64) -> Result<Self, InputError> {
+    pub(crate) fn new(
+        line_of_centres_rad: f64,
+        pressure_angle_rad: f64,
+    ) -> Result<Self, InputError> {
         if !line_of_centres_rad.is_finite() {
             return Err(InputError::new(
                 "drive.line_of_centres_deg",
@@ -48,7 +51,7 @@ impl LineOfAction {
     }
 
     /// Projection `u . n` of a planar vector `(x, z)` on the line of action.
-    pub fn project(&self, x: f64, z: f64) -> f64 {
+    pub(crate) fn project(&self, x: f64, z: f64) -> f64 {
         x * self.nx + z * self.nz
     }
 }

@@ -43,7 +43,7 @@ pub struct MeshState {
 ///
 /// The damping acts whenever the flanks are in contact, i.e. outside the backlash gap, as in the
 /// usual lumped models; inside the gap there is no force at all.
-pub fn mesh_force(
+pub(crate) fn mesh_force(
     stiffness_n_m: f64,
     damping_n_s_m: f64,
     dte_m: f64,

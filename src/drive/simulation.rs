@@ -65,7 +65,7 @@ impl<K: MeshStiffness> SecondOrderSystem for PinionEquation<K> {
 /// Relative difference below which a new sub-step counts as the previous one (rounding of the
 /// master's communication points, about 1e-12 relative at t ~ 1 s and h ~ 1e-4 s; the position
 /// error it leaves, at most this fraction of a sub-step of motion, is held by the mesh spring).
-pub const SAME_STEP_REL: f64 = 1e-9;
+pub(crate) const SAME_STEP_REL: f64 = 1e-9;
 
 /// Why a drive step failed.
 #[derive(Debug, thiserror::Error)]
@@ -157,7 +157,7 @@ impl<K: MeshStiffness> DriveSimulation<K> {
 
     /// [`DriveSimulation::set_inputs`] with the inputs' derivatives: inside the next step the
     /// inputs follow [`DriveInputs::extrapolated_with`].
-    pub fn set_inputs_with_rates(
+    pub(crate) fn set_inputs_with_rates(
         &mut self,
         inputs: DriveInputs,
         rates: InputRates,
@@ -180,7 +180,7 @@ impl<K: MeshStiffness> DriveSimulation<K> {
 
     /// [`DriveSimulation::advance`], calling `on_substep` after each sub-step (the clock already
     /// exactly on `t + h` after the last).
-    pub fn advance_observed(
+    pub(crate) fn advance_observed(
         &mut self,
         h: f64,
         mut on_substep: impl FnMut(&Self),

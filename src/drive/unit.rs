@@ -74,7 +74,7 @@ impl Default for DriveParams {
 
 impl DriveParams {
     /// Checks every field; the error names the field, the value and the limit.
-    pub fn validate(&self) -> Result<(), InputError> {
+    pub(crate) fn validate(&self) -> Result<(), InputError> {
         InputError::check_positive("drive.rotor_inertia_kgm2", self.rotor_inertia_kgm2)?;
         InputError::check_positive("drive.gear_side_inertia_kgm2", self.gear_side_inertia_kgm2)?;
         InputError::check_range(
@@ -124,7 +124,7 @@ pub struct DriveInputs {
 impl DriveInputs {
     /// The inputs `dt` seconds later, with the positions advanced by their velocities and the
     /// rest held: how a co-simulation slave extrapolates its inputs inside a communication step.
-    pub fn extrapolated(&self, dt: f64) -> Self {
+    pub(crate) fn extrapolated(&self, dt: f64) -> Self {
         Self {
             gear_angle_rad: self.gear_angle_rad + self.gear_speed_rad_s * dt,
             gear_center_x_m: self.gear_center_x_m + self.gear_center_vx_m_s * dt,
@@ -150,7 +150,7 @@ pub struct InputRates {
 
 impl InputRates {
     /// Whether any derivative is given.
-    pub fn is_set(&self) -> bool {
+    pub(crate) fn is_set(&self) -> bool {
         self.first_given != 0 || self.d.iter().any(|r| r[1] != 0.0)
     }
 }
@@ -177,7 +177,7 @@ impl DriveInputs {
     }
 
     /// The inputs from their fields in order.
-    pub fn from_array(x: [f64; 11]) -> Self {
+    pub(crate) fn from_array(x: [f64; 11]) -> Self {
         Self {
             motor_torque_nm: x[0],
             gear_angle_rad: x[1],
@@ -196,7 +196,7 @@ impl DriveInputs {
     /// The inputs `dt` seconds later along their Taylor polynomials of degree 2,
     /// `x + x' dt + x'' dt^2 / 2`, with the derivatives `rates` (a position's first derivative,
     /// when not given, is its velocity input). With no rates this is [`Self::extrapolated`].
-    pub fn extrapolated_with(&self, rates: &InputRates, dt: f64) -> Self {
+    pub(crate) fn extrapolated_with(&self, rates: &InputRates, dt: f64) -> Self {
         if !rates.is_set() {
             return self.extrapolated(dt);
         }
@@ -259,7 +259,7 @@ impl<K: MeshStiffness> DriveUnit<K> {
     }
 
     /// The parameters it was built with.
-    pub fn params(&self) -> &DriveParams {
+    pub(crate) fn params(&self) -> &DriveParams {
         &self.params
     }
 
@@ -269,7 +269,7 @@ impl<K: MeshStiffness> DriveUnit<K> {
     }
 
     /// Mesh damping coefficient `c_m` (N s/m).
-    pub fn damping_n_s_m(&self) -> f64 {
+    pub(crate) fn damping_n_s_m(&self) -> f64 {
         self.damping_n_s_m
     }
 
@@ -279,17 +279,17 @@ impl<K: MeshStiffness> DriveUnit<K> {
     }
 
     /// Line of action `n` in the vehicle plane.
-    pub fn line_of_action(&self) -> LineOfAction {
+    pub(crate) fn line_of_action(&self) -> LineOfAction {
         self.line_of_action
     }
 
     /// Speed ratio `r_b2 / r_b1` (= z2 / z1): pinion speed per gear speed.
-    pub fn ratio(&self) -> f64 {
+    pub(crate) fn ratio(&self) -> f64 {
         self.base_radius_gear_m / self.base_radius_pinion_m
     }
 
     /// Half gap `b` of the backlash law (m).
-    pub fn half_gap_m(&self) -> f64 {
+    pub(crate) fn half_gap_m(&self) -> f64 {
         0.5 * self.params.backlash_m
     }
 
@@ -324,7 +324,7 @@ impl<K: MeshStiffness> DriveUnit<K> {
     }
 
     /// Pinion angular acceleration `theta_p'' = (T_m - r_b1 F) / I_r` (rad/s^2).
-    pub fn pinion_acceleration(&self, motor_torque_nm: f64, mesh: &MeshState) -> f64 {
+    pub(crate) fn pinion_acceleration(&self, motor_torque_nm: f64, mesh: &MeshState) -> f64 {
         (motor_torque_nm - self.base_radius_pinion_m * mesh.force_n)
             / self.params.rotor_inertia_kgm2
     }
@@ -332,7 +332,7 @@ impl<K: MeshStiffness> DriveUnit<K> {
     /// Pinion angle at which the mesh statically carries the motor torque of `inputs`, with the mean
     /// stiffness: `delta_0 = +-b + T_m / (r_b1 k_mean)` (0 when there is no torque), solved for
     /// `theta_p`. Starting there avoids a backlash impact at the first step.
-    pub fn static_pinion_angle(&self, inputs: &DriveInputs) -> f64 {
+    pub(crate) fn static_pinion_angle(&self, inputs: &DriveInputs) -> f64 {
         let rb1 = self.base_radius_pinion_m;
         let torque = inputs.motor_torque_nm;
         let deflection = torque / (rb1 * self.stiffness.mean_stiffness());

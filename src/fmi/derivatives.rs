@@ -14,7 +14,7 @@
 use serde::{Deserialize, Serialize};
 
 /// `x0 + sum_{k>=1} d[k-1] tau^k / k!`.
-pub fn taylor(x0: f64, d: &[f64], tau: f64) -> f64 {
+pub(crate) fn taylor(x0: f64, d: &[f64], tau: f64) -> f64 {
     let mut sum = x0;
     let mut term = 1.0;
     for (k, dk) in d.iter().enumerate() {
@@ -35,7 +35,7 @@ pub struct InputDerivatives {
 
 impl InputDerivatives {
     /// Room for `inputs` input slots and orders up to `max_order`.
-    pub fn new(inputs: usize, max_order: usize) -> Self {
+    pub(crate) fn new(inputs: usize, max_order: usize) -> Self {
         Self {
             max_order,
             values: vec![vec![0.0; max_order]; inputs],
@@ -44,7 +44,7 @@ impl InputDerivatives {
     }
 
     /// Set derivative `order` (1..=max_order) of input slot `slot`.
-    pub fn set(&mut self, slot: usize, order: usize, value: f64) -> Result<(), String> {
+    pub(crate) fn set(&mut self, slot: usize, order: usize, value: f64) -> Result<(), String> {
         if order == 0 || order > self.max_order {
             return Err(format!(
                 "derivative order {order}: this FMU takes input derivatives of orders 1 to {}",
@@ -66,7 +66,7 @@ impl InputDerivatives {
     }
 
     /// Whether any derivative is set.
-    pub fn is_set(&self) -> bool {
+    pub(crate) fn is_set(&self) -> bool {
         self.any
     }
 
@@ -85,7 +85,7 @@ impl InputDerivatives {
     }
 
     /// Forget every derivative (zero-order hold until new ones are set).
-    pub fn clear(&mut self) {
+    pub(crate) fn clear(&mut self) {
         if self.any {
             for row in &mut self.values {
                 row.fill(0.0);
@@ -123,7 +123,7 @@ impl SubstepHistory {
     }
 
     /// The outputs at the end of the next sub-step.
-    pub fn push(&mut self, t: f64, outputs: &[f64]) {
+    pub(crate) fn push(&mut self, t: f64, outputs: &[f64]) {
         self.push_into_cleared(t, outputs);
     }
 
@@ -141,7 +141,7 @@ impl SubstepHistory {
     /// degree `d = min(points - 1, max_degree)` through `d + 1` points spread evenly over the
     /// step (all points when there are at most `max_degree + 1`); 0 when `order > d` or before
     /// any step.
-    pub fn derivative(&self, column: usize, order: usize, max_degree: usize) -> f64 {
+    pub(crate) fn derivative(&self, column: usize, order: usize, max_degree: usize) -> f64 {
         let points = self.times.len();
         if points < 2 || order == 0 {
             return 0.0;
@@ -174,7 +174,7 @@ impl SubstepHistory {
 }
 
 /// Most interpolation nodes [`SubstepHistory::derivative`] uses (degree 15).
-pub const MAX_NODES: usize = 16;
+pub(crate) const MAX_NODES: usize = 16;
 
 /// Coefficients `c` of `p(s) = sum_k c_k s^k` through the points `(s_j, y_j)` (distinct `s`):
 /// Newton divided differences, then expansion of the Newton form.

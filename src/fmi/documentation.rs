@@ -49,7 +49,7 @@ fn row(r: &ResolvedVariable) -> String {
 }
 
 /// The HTML documentation of model `M`.
-pub fn documentation_html<M: FmuModel>() -> Result<String, TableError> {
+pub(crate) fn documentation_html<M: FmuModel>() -> Result<String, TableError> {
     let vars = resolve::<M>()?;
     let info = M::info();
     let id = M::MODEL_IDENTIFIER;

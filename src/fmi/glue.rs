@@ -1002,7 +1002,7 @@ fn derivative_variable<M: FmuModel>(
 
 /// Tolerance when comparing the host's communication point with the FMU time: a few ulps of the
 /// time (the host may compute t = n h where the FMU adds h) plus 1e-9 of the step.
-pub fn time_tolerance(t: f64, tc: f64, h: f64) -> f64 {
+pub(crate) fn time_tolerance(t: f64, tc: f64, h: f64) -> f64 {
     64.0 * f64::EPSILON * t.abs().max(tc.abs()) + 1e-9 * h
 }
 

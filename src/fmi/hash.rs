@@ -9,7 +9,7 @@ const OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
 const PRIME: u64 = 0x0000_0100_0000_01b3;
 
 /// FNV-1a 64 of `bytes`, continuing from `state` (start with [`fnv1a`]).
-pub fn fnv1a_continue(mut state: u64, bytes: &[u8]) -> u64 {
+pub(crate) fn fnv1a_continue(mut state: u64, bytes: &[u8]) -> u64 {
     for &b in bytes {
         state ^= u64::from(b);
         state = state.wrapping_mul(PRIME);
@@ -18,7 +18,7 @@ pub fn fnv1a_continue(mut state: u64, bytes: &[u8]) -> u64 {
 }
 
 /// FNV-1a 64 of `bytes`.
-pub fn fnv1a(bytes: &[u8]) -> u64 {
+pub(crate) fn fnv1a(bytes: &[u8]) -> u64 {
     fnv1a_continue(OFFSET, bytes)
 }
 

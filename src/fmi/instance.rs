@@ -13,10 +13,10 @@ use super::variables::{Lookup, ResolvedVariable};
 
 /// Marks a live instance (`"LGFMI2IN"`), so that a stray or freed component pointer is likely to
 /// be recognised before it is used.
-pub const INSTANCE_MAGIC: u64 = u64::from_le_bytes(*b"LGFMI2IN");
+pub(crate) const INSTANCE_MAGIC: u64 = u64::from_le_bytes(*b"LGFMI2IN");
 
 /// An FMU instance of model `M`.
-pub struct Instance<M: FmuModel> {
+pub(crate) struct Instance<M: FmuModel> {
     /// [`INSTANCE_MAGIC`] while alive, 0 once freed.
     pub magic: u64,
     /// The model.
@@ -47,7 +47,7 @@ pub struct Instance<M: FmuModel> {
 
 impl<M: FmuModel> Instance<M> {
     /// A new instance in the instantiated state with the model's defaults.
-    pub fn new(logger: Logger, vars: Vec<ResolvedVariable>, guid: String) -> Self {
+    pub(crate) fn new(logger: Logger, vars: Vec<ResolvedVariable>, guid: String) -> Self {
         let lookup = Lookup::new(&vars);
         Self {
             magic: INSTANCE_MAGIC,
@@ -67,7 +67,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// Back to the instantiated state with the defaults (fmi2Reset). Stored FMU states stay valid.
-    pub fn reset(&mut self) {
+    pub(crate) fn reset(&mut self) {
         self.model = M::new();
         self.phase = Phase::Instantiated;
         self.time = 0.0;
@@ -78,7 +78,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// Read a Real variable: the layer's own parameter or the model's.
-    pub fn get_real(&self, vr: u32) -> Result<f64, ModelError> {
+    pub(crate) fn get_real(&self, vr: u32) -> Result<f64, ModelError> {
         if vr == MAX_STEP_VR {
             Ok(self.max_step_s)
         } else {
@@ -87,7 +87,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// Write a Real variable: the layer's own parameter or the model's.
-    pub fn set_real(&mut self, vr: u32, x: f64) -> Result<(), ModelError> {
+    pub(crate) fn set_real(&mut self, vr: u32, x: f64) -> Result<(), ModelError> {
         if vr == MAX_STEP_VR {
             self.max_step_s = x;
             Ok(())
@@ -97,7 +97,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// A snapshot of everything fmi2SetFMUstate restores.
-    pub fn snapshot(&self) -> Snapshot<M> {
+    pub(crate) fn snapshot(&self) -> Snapshot<M> {
         Snapshot {
             model: self.model.clone(),
             phase: self.phase,
@@ -109,7 +109,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// Restore a snapshot.
-    pub fn restore(&mut self, s: &Snapshot<M>) {
+    pub(crate) fn restore(&mut self, s: &Snapshot<M>) {
         self.model = s.model.clone();
         self.phase = s.phase;
         self.time = s.time;
@@ -119,7 +119,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// Take ownership of a new snapshot and hand out its address as an `fmi2FMUstate`.
-    pub fn store_state(&mut self, s: Snapshot<M>) -> *mut Snapshot<M> {
+    pub(crate) fn store_state(&mut self, s: Snapshot<M>) -> *mut Snapshot<M> {
         let p = Box::into_raw(Box::new(s));
         self.states.insert(p as usize);
         p
@@ -136,7 +136,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// Mutable access to a snapshot this instance owns.
-    pub fn state_mut(&mut self, p: *mut core::ffi::c_void) -> Option<&mut Snapshot<M>> {
+    pub(crate) fn state_mut(&mut self, p: *mut core::ffi::c_void) -> Option<&mut Snapshot<M>> {
         if !self.states.contains(&(p as usize)) {
             return None;
         }
@@ -145,7 +145,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// Free a snapshot this instance owns; false if it is not one of ours.
-    pub fn free_state(&mut self, p: *mut core::ffi::c_void) -> bool {
+    pub(crate) fn free_state(&mut self, p: *mut core::ffi::c_void) -> bool {
         if !self.states.remove(&(p as usize)) {
             return false;
         }

@@ -28,7 +28,7 @@ pub const MAX_STEP_NAME: &str = "max_communication_step";
 pub const MAX_STEP_VR: u32 = 2_000_000_000;
 
 /// The declaration of the step-limit parameter of model `M`, with its start value.
-pub fn max_step_variable<M: FmuModel>() -> ResolvedVariable {
+pub(crate) fn max_step_variable<M: FmuModel>() -> ResolvedVariable {
     let mut var = Variable::tunable_parameter(MAX_STEP_NAME, MAX_STEP_VR)
         .unit("s")
         .describe(
@@ -45,7 +45,7 @@ pub fn max_step_variable<M: FmuModel>() -> ResolvedVariable {
 /// Why a Real value cannot be written to `v` (None: it can). Every Real input and parameter must
 /// be finite (the start values and ranges of the tables are finite, and a NaN input poisons the
 /// model's state for good); the step limit must also be >= 0.
-pub fn refuse_real(v: &Variable, x: f64) -> Option<String> {
+pub(crate) fn refuse_real(v: &Variable, x: f64) -> Option<String> {
     if v.class.var_type != VarType::Real || (x.is_finite() && (v.vr != MAX_STEP_VR || x >= 0.0)) {
         // An accepted value (every input of every step): nothing formatted, nothing allocated.
         return None;
@@ -72,7 +72,7 @@ pub fn refuse_real(v: &Variable, x: f64) -> Option<String> {
 }
 
 /// The first non-finite Real output of `vars` according to `read`, as (name, value).
-pub fn non_finite_output(
+pub(crate) fn non_finite_output(
     vars: &[ResolvedVariable],
     mut read: impl FnMut(u32) -> Option<f64>,
 ) -> Option<(String, f64)> {

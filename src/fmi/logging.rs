@@ -21,7 +21,7 @@ use super::model::{LogKind, ModelLog};
 
 /// A log category of the layer.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Category {
+pub(crate) enum Category {
     /// Errors (always logged).
     Error,
     /// Warnings.
@@ -34,7 +34,7 @@ pub enum Category {
 
 impl Category {
     /// Every category, in modelDescription order.
-    pub const ALL: [Category; 4] = [
+    pub(crate) const ALL: [Category; 4] = [
         Category::Error,
         Category::Warning,
         Category::Calls,
@@ -42,7 +42,7 @@ impl Category {
     ];
 
     /// Name as declared in LogCategories.
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             Category::Error => "logStatusError",
             Category::Warning => "logStatusWarning",
@@ -52,7 +52,7 @@ impl Category {
     }
 
     /// Description in LogCategories.
-    pub fn description(self) -> &'static str {
+    pub(crate) fn description(self) -> &'static str {
         match self {
             Category::Error => "Why a call returned fmi2Error (always logged)",
             Category::Warning => "Warnings of the FMU and its model",
@@ -74,7 +74,7 @@ impl Category {
     }
 
     /// The category of this name, if it is one of ours.
-    pub fn from_name(name: &str) -> Option<Category> {
+    pub(crate) fn from_name(name: &str) -> Option<Category> {
         Category::ALL.into_iter().find(|c| c.name() == name)
     }
 }
@@ -82,7 +82,7 @@ impl Category {
 const DEBUG_CATEGORIES: u8 = (1 << 1) | (1 << 2) | (1 << 3);
 
 /// The host logger of one instance and its category filter.
-pub struct Logger {
+pub(crate) struct Logger {
     callback: fmi2CallbackLogger,
     env: fmi2ComponentEnvironment,
     instance_name: CString,
@@ -96,7 +96,7 @@ unsafe impl Send for Logger {}
 
 impl Logger {
     /// Wrap the host's callback.
-    pub fn new(
+    pub(crate) fn new(
         callback: fmi2CallbackLogger,
         env: fmi2ComponentEnvironment,
         instance_name: &str,
@@ -113,12 +113,12 @@ impl Logger {
     }
 
     /// Switch every debug category on or off.
-    pub fn set_all(&mut self, on: bool) {
+    pub(crate) fn set_all(&mut self, on: bool) {
         self.enabled = Category::Error.bit() | if on { DEBUG_CATEGORIES } else { 0 };
     }
 
     /// Switch one category (the error category cannot be switched off).
-    pub fn set(&mut self, c: Category, on: bool) {
+    pub(crate) fn set(&mut self, c: Category, on: bool) {
         if on {
             self.enabled |= c.bit();
         } else if c != Category::Error {
@@ -127,7 +127,7 @@ impl Logger {
     }
 
     /// Whether messages of `c` are sent.
-    pub fn enabled(&self, c: Category) -> bool {
+    pub(crate) fn enabled(&self, c: Category) -> bool {
         self.callback.is_some() && self.enabled & c.bit() != 0
     }
 
@@ -140,7 +140,7 @@ impl Logger {
 
     /// Send `message` under category `c` whatever the filter (for feedback on the host's own
     /// logging request, e.g. an unknown category name).
-    pub fn send(&self, c: Category, message: &str) {
+    pub(crate) fn send(&self, c: Category, message: &str) {
         let Some(callback) = self.callback else {
             return;
         };
@@ -163,12 +163,12 @@ impl Logger {
 }
 
 /// A C string of `s`, with interior NUL bytes replaced so that nothing is cut off silently.
-pub fn to_cstring(s: &str) -> CString {
+pub(crate) fn to_cstring(s: &str) -> CString {
     CString::new(s.replace('\0', "\u{2400}")).unwrap_or_default()
 }
 
 /// The sink handed to the model: forwards to the instance's logger.
-pub struct ModelSink<'a>(pub &'a Logger);
+pub(crate) struct ModelSink<'a>(pub &'a Logger);
 
 impl ModelLog for ModelSink<'_> {
     fn enabled(&self, kind: LogKind) -> bool {

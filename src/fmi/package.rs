@@ -38,13 +38,13 @@ fn read(path: &Path) -> Result<Vec<u8>, PackageError> {
 
 /// Where the licence goes: FMI 2.0 (section "FMU Distribution", the archive layout) puts the
 /// licences in `documentation/licenses/`, with `license.{txt,html}` as their entry point.
-pub const LICENCE_ENTRY: &str = "documentation/licenses/license.txt";
+pub(crate) const LICENCE_ENTRY: &str = "documentation/licenses/license.txt";
 
 /// Side of the `model.png` icon at the archive root, pixels.
-pub const ICON_SIZE_PX: u32 = 128;
+pub(crate) const ICON_SIZE_PX: u32 = 128;
 
 /// The FMU icon of model `m` (PNG bytes): a gear wheel over the model identifier.
-pub fn icon(m: &RegisteredModel) -> Result<Vec<u8>, PackageError> {
+pub(crate) fn icon(m: &RegisteredModel) -> Result<Vec<u8>, PackageError> {
     let dir = tempfile::tempdir().map_err(|source| PackageError::Io {
         path: std::env::temp_dir().display().to_string(),
         source,
@@ -56,7 +56,7 @@ pub fn icon(m: &RegisteredModel) -> Result<Vec<u8>, PackageError> {
 }
 
 /// The archive entries of model `m`: (path inside the FMU, bytes).
-pub fn entries(
+pub(crate) fn entries(
     m: &RegisteredModel,
     shared_library: &Path,
     licence: &Path,

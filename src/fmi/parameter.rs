@@ -30,7 +30,7 @@ pub enum Scale {
 
 impl Scale {
     /// FMU (SI) value of a library value.
-    pub fn to_si(self, library: f64) -> f64 {
+    pub(crate) fn to_si(self, library: f64) -> f64 {
         match self {
             Scale::One => library,
             Scale::MilliToSi => library * 1e-3,
@@ -117,7 +117,7 @@ impl<P> Parameter<P> {
 
     /// The unit a tool shows this Real parameter in: the library's unit (mm, deg, GPa, %), and
     /// km/h for a speed and deg for any angle (the modelDescription's `displayUnit`).
-    pub fn display_unit(&self) -> Option<&'static str> {
+    pub(crate) fn display_unit(&self) -> Option<&'static str> {
         match (self.scale, self.unit) {
             (Scale::MilliToSi, "m") => Some("mm"),
             (Scale::DegreesToRadians | Scale::One, "rad") => Some("deg"),
@@ -137,12 +137,12 @@ impl<P> Parameter<P> {
     }
 
     /// The FMU value with its unit, as error messages print it (`0.02 m`, `-1`, `7`).
-    pub fn value_text(&self, p: &P) -> String {
+    pub(crate) fn value_text(&self, p: &P) -> String {
         with_unit(self.value(p), self.unit)
     }
 
     /// The error of a value outside the declared range, if it is.
-    pub fn check(&self, p: &P) -> Result<(), InputError> {
+    pub(crate) fn check(&self, p: &P) -> Result<(), InputError> {
         range_check(self.name, self.value(p), self.unit, self.min, self.max)
     }
 }
@@ -158,7 +158,7 @@ fn with_unit(x: f64, unit: &str) -> String {
 /// parameter, its value with its unit, and the finite bounds only (`must be >= 0 m`,
 /// `must be within [0, 1]`, `must be finite`). Shared by [`check_ranges`] and the export layer's
 /// check of every declared range.
-pub fn range_check(
+pub(crate) fn range_check(
     name: &str,
     x: f64,
     unit: &str,
@@ -195,7 +195,7 @@ pub fn named<'a, P>(table: &'a [Parameter<P>], name: &str) -> Option<&'a Paramet
 }
 
 /// Read Real parameter `vr` in FMU units (None: not a Real parameter of the table).
-pub fn get_real<P>(table: &[Parameter<P>], p: &P, vr: u32) -> Option<f64> {
+pub(crate) fn get_real<P>(table: &[Parameter<P>], p: &P, vr: u32) -> Option<f64> {
     match find(table, vr)?.access {
         Access::Real { get, .. } => Some(find(table, vr)?.scale.to_si(get(p))),
         Access::Integer { .. } => None,
@@ -203,7 +203,7 @@ pub fn get_real<P>(table: &[Parameter<P>], p: &P, vr: u32) -> Option<f64> {
 }
 
 /// Write Real parameter `vr` from its FMU value (false: not a Real parameter of the table).
-pub fn set_real<P>(table: &[Parameter<P>], p: &mut P, vr: u32, x: f64) -> bool {
+pub(crate) fn set_real<P>(table: &[Parameter<P>], p: &mut P, vr: u32, x: f64) -> bool {
     match find(table, vr) {
         Some(
             q @ Parameter {
@@ -219,7 +219,7 @@ pub fn set_real<P>(table: &[Parameter<P>], p: &mut P, vr: u32, x: f64) -> bool {
 }
 
 /// Read Integer parameter `vr`.
-pub fn get_integer<P>(table: &[Parameter<P>], p: &P, vr: u32) -> Option<i32> {
+pub(crate) fn get_integer<P>(table: &[Parameter<P>], p: &P, vr: u32) -> Option<i32> {
     match find(table, vr)?.access {
         Access::Integer { get, .. } => Some(get(p)),
         Access::Real { .. } => None,
@@ -227,7 +227,7 @@ pub fn get_integer<P>(table: &[Parameter<P>], p: &P, vr: u32) -> Option<i32> {
 }
 
 /// Write Integer parameter `vr` (false: not an Integer parameter of the table).
-pub fn set_integer<P>(table: &[Parameter<P>], p: &mut P, vr: u32, x: i32) -> bool {
+pub(crate) fn set_integer<P>(table: &[Parameter<P>], p: &mut P, vr: u32, x: i32) -> bool {
     match find(table, vr).map(|q| &q.access) {
         Some(Access::Integer { set, .. }) => {
             set(p, x);
@@ -238,19 +238,19 @@ pub fn set_integer<P>(table: &[Parameter<P>], p: &mut P, vr: u32, x: i32) -> boo
 }
 
 /// Check every parameter against its declared range (the first one outside fails).
-pub fn check_ranges<P>(table: &[Parameter<P>], p: &P) -> Result<(), InputError> {
+pub(crate) fn check_ranges<P>(table: &[Parameter<P>], p: &P) -> Result<(), InputError> {
     table.iter().try_for_each(|q| q.check(p))
 }
 
 /// Rename a library error to the FMU parameter it comes from (by [`Parameter::library_fields`]),
 /// with the FMU value and unit, keeping the library's limit and its own naming in parentheses.
 /// An error of no table field is returned as it is.
-pub fn rename_error<P>(table: &[Parameter<P>], p: &P, e: InputError) -> ModelError {
+pub(crate) fn rename_error<P>(table: &[Parameter<P>], p: &P, e: InputError) -> ModelError {
     rename(table, p, e).into()
 }
 
 /// [`rename_error`] as an [`InputError`].
-pub fn rename<P>(table: &[Parameter<P>], p: &P, e: InputError) -> InputError {
+pub(crate) fn rename<P>(table: &[Parameter<P>], p: &P, e: InputError) -> InputError {
     let Some(q) = table
         .iter()
         .find(|q| q.library_fields.contains(&e.field.as_str()))

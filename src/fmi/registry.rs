@@ -21,7 +21,7 @@ pub struct RegisteredModel {
 }
 
 /// The registry entry of model `M`.
-pub fn entry<M: FmuModel>() -> RegisteredModel {
+pub(crate) fn entry<M: FmuModel>() -> RegisteredModel {
     RegisteredModel {
         id: M::MODEL_IDENTIFIER,
         model_description: || model_description::<M>().map_err(|e| e.to_string()),

@@ -13,15 +13,15 @@ use super::hash::{fnv1a, fnv1a_continue};
 use super::state_machine::Phase;
 
 /// First eight bytes of every serialised state.
-pub const MAGIC: [u8; 8] = *b"LGFMI2ST";
+pub(crate) const MAGIC: [u8; 8] = *b"LGFMI2ST";
 /// Current format version.
-pub const FORMAT_VERSION: u16 = 2;
+pub(crate) const FORMAT_VERSION: u16 = 2;
 
 /// Everything `fmi2SetFMUstate` restores: the model, the FMU time and state-machine state, the
 /// stop time and whether the model asked to terminate. Logging settings and callbacks belong to
 /// the host and are not part of it.
 #[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct Snapshot<M> {
+pub(crate) struct Snapshot<M> {
     /// The model (its own state, parameters and inputs).
     pub model: M,
     /// State-machine state when captured.
@@ -38,7 +38,7 @@ pub struct Snapshot<M> {
 
 /// Why serialised bytes were refused.
 #[derive(Debug, PartialEq, thiserror::Error)]
-pub enum StateBytesError {
+pub(crate) enum StateBytesError {
     /// Fewer bytes than the header or the announced payload.
     #[error("serialized state truncated: {got} bytes, need {need}")]
     Truncated {
@@ -73,7 +73,11 @@ pub enum StateBytesError {
 }
 
 /// Encode a snapshot of model `id` with GUID `guid`.
-pub fn encode<M: Serialize>(s: &Snapshot<M>, id: &str, guid: &str) -> Result<Vec<u8>, String> {
+pub(crate) fn encode<M: Serialize>(
+    s: &Snapshot<M>,
+    id: &str,
+    guid: &str,
+) -> Result<Vec<u8>, String> {
     let payload = postcard::to_allocvec(s).map_err(|e| e.to_string())?;
     let mut out = Vec::with_capacity(payload.len() + 96);
     out.extend_from_slice(&MAGIC);
@@ -119,7 +123,7 @@ impl<'a> Reader<'a> {
 }
 
 /// Decode bytes written by [`encode`] for model `id` with GUID `guid`.
-pub fn decode<M: for<'de> Deserialize<'de>>(
+pub(crate) fn decode<M: for<'de> Deserialize<'de>>(
     bytes: &[u8],
     id: &str,
     guid: &str,

@@ -9,7 +9,7 @@
 
 /// SI exponents and scale of one unit.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
-pub struct BaseUnit {
+pub(crate) struct BaseUnit {
     /// Exponent of kg.
     pub kg: i32,
     /// Exponent of m.
@@ -106,7 +106,7 @@ fn factor(text: &str) -> Option<(BaseUnit, i32)> {
 }
 
 /// SI exponents of `unit`, or `None` when it uses an unknown symbol.
-pub fn base_unit(unit: &str) -> Option<BaseUnit> {
+pub(crate) fn base_unit(unit: &str) -> Option<BaseUnit> {
     if unit == "1" {
         return Some(BaseUnit::one());
     }
@@ -129,7 +129,7 @@ pub fn base_unit(unit: &str) -> Option<BaseUnit> {
 /// `value_display = factor * value_unit` (FMI 2.0.5 section 2.2.2, `DisplayUnit`: offset 0): the
 /// units engineers read the SI values in (the library's own units, docs/architecture.md
 /// section 3).
-pub const DISPLAY_UNITS: [(&str, &str, f64); 6] = [
+pub(crate) const DISPLAY_UNITS: [(&str, &str, f64); 6] = [
     ("m", "mm", 1e3),
     ("rad", "deg", 180.0 / std::f64::consts::PI),
     ("m/s", "km/h", 3.6),
@@ -139,7 +139,7 @@ pub const DISPLAY_UNITS: [(&str, &str, f64); 6] = [
 ];
 
 /// The factor from `unit` to its display unit `display` ([`DISPLAY_UNITS`]), if declared.
-pub fn display_factor(unit: &str, display: &str) -> Option<f64> {
+pub(crate) fn display_factor(unit: &str, display: &str) -> Option<f64> {
     DISPLAY_UNITS
         .iter()
         .find(|(u, d, _)| *u == unit && *d == display)

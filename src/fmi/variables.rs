@@ -57,13 +57,13 @@ pub struct Range {
 
 impl Range {
     /// Whether either limit is declared.
-    pub fn is_declared(&self) -> bool {
+    pub(crate) fn is_declared(&self) -> bool {
         self.min.is_some() || self.max.is_some()
     }
 
     /// The error for `x` of variable `name` (in `unit`) outside the range or not finite
     /// ([`super::parameter::range_check`]).
-    pub fn check(&self, name: &str, x: f64, unit: &str) -> Result<(), crate::InputError> {
+    pub(crate) fn check(&self, name: &str, x: f64, unit: &str) -> Result<(), crate::InputError> {
         super::parameter::range_check(name, x, unit, self.min, self.max)
     }
 }
@@ -198,7 +198,7 @@ impl Variable {
     }
 
     /// Set `initial`.
-    pub fn initial(mut self, i: Initial) -> Self {
+    pub(crate) fn initial(mut self, i: Initial) -> Self {
         self.class.initial = Some(i);
         self
     }
@@ -210,13 +210,13 @@ impl Variable {
     }
 
     /// Set the display unit (see [`Variable::display_unit`]).
-    pub fn display_unit(mut self, unit: &str) -> Self {
+    pub(crate) fn display_unit(mut self, unit: &str) -> Self {
         self.display_unit = Some(unit.to_string());
         self
     }
 
     /// Make it an Enumeration variable of type `t` (range: its smallest to its largest item).
-    pub fn enumeration(mut self, t: &'static EnumerationType) -> Self {
+    pub(crate) fn enumeration(mut self, t: &'static EnumerationType) -> Self {
         self = self.of_type(VarType::Enumeration);
         self.declared_type = Some(t);
         let values = || t.items.iter().map(|i| f64::from(i.value));
@@ -228,7 +228,7 @@ impl Variable {
     }
 
     /// Set the allowed range `[min, max]`.
-    pub fn range(mut self, min: f64, max: f64) -> Self {
+    pub(crate) fn range(mut self, min: f64, max: f64) -> Self {
         self.range = Range {
             min: Some(min),
             max: Some(max),
@@ -237,7 +237,7 @@ impl Variable {
     }
 
     /// Set the description.
-    pub fn describe(mut self, text: &str) -> Self {
+    pub(crate) fn describe(mut self, text: &str) -> Self {
         self.description = text.to_string();
         self
     }
@@ -250,7 +250,7 @@ impl Variable {
     }
 
     /// At initialisation the output depends only on these inputs and parameters.
-    pub fn initially_depends_on(mut self, names: &[&str]) -> Self {
+    pub(crate) fn initially_depends_on(mut self, names: &[&str]) -> Self {
         self.initial_dependencies =
             Dependencies::Only(names.iter().map(|s| s.to_string()).collect());
         self
@@ -258,14 +258,14 @@ impl Variable {
 
     /// Whether the standard requires a start value (FMI 2.0.5 section 2.2.7: inputs, and
     /// variables with `initial` exact or approx).
-    pub fn needs_start(&self) -> bool {
+    pub(crate) fn needs_start(&self) -> bool {
         self.class.causality == Causality::Input
             || matches!(self.class.initial, Some(Initial::Exact | Initial::Approx))
     }
 
     /// Whether this variable may be set in `initializing` (instantiated / initialization mode)
     /// or, if false, between steps.
-    pub fn settable(&self, initializing: bool) -> bool {
+    pub(crate) fn settable(&self, initializing: bool) -> bool {
         match self.class.causality {
             Causality::Input => true,
             Causality::Parameter => initializing || self.class.variability == Variability::Tunable,
@@ -275,7 +275,7 @@ impl Variable {
 
     /// Whether it belongs to ModelStructure/InitialUnknowns (outputs with initial approx or
     /// calculated, and calculated parameters).
-    pub fn is_initial_unknown(&self) -> bool {
+    pub(crate) fn is_initial_unknown(&self) -> bool {
         (self.class.causality == Causality::Output
             && matches!(
                 self.class.initial,
@@ -473,14 +473,14 @@ const DENSE_VR_LIMIT: u32 = 4096;
 /// Value-reference lookup built once per instance: a direct index for small references (every
 /// fmi2Get/Set call looks up each of its references, so this is on the communication path).
 #[derive(Clone, Debug)]
-pub struct Lookup {
+pub(crate) struct Lookup {
     dense: Vec<usize>,
     sparse: HashMap<u32, usize>,
 }
 
 impl Lookup {
     /// Index the table.
-    pub fn new(vars: &[ResolvedVariable]) -> Self {
+    pub(crate) fn new(vars: &[ResolvedVariable]) -> Self {
         let dense_len = vars
             .iter()
             .map(|r| r.var.vr)

@@ -28,7 +28,7 @@ use crate::fmi::registry::{RegisteredModel, entry};
 /// that a co-simulation with the defaults integrates every part with the step of the monolithic
 /// solver. The models take it as a default value of their parameter and never import it
 /// themselves.
-pub const DEFAULT_INTERNAL_STEP_S: f64 = crate::simulate::scenario::REFERENCE_STEP_S;
+pub(crate) const DEFAULT_INTERNAL_STEP_S: f64 = crate::simulate::scenario::REFERENCE_STEP_S;
 
 /// One FMU of locogear: its model's generators and the cargo package that builds its binary.
 #[derive(Clone, Copy)]

@@ -82,7 +82,7 @@ impl Default for CrackParams {
 }
 
 /// Half thickness h_c \[m\] of the pinion tooth where the root crack starts.
-pub fn crack_start_half_thickness_m(geometry: &PairGeometry) -> f64 {
+pub(crate) fn crack_start_half_thickness_m(geometry: &PairGeometry) -> f64 {
     ToothBeam::healthy(&geometry.pinion).root_half_thickness() * geometry.pinion.base_radius_m
 }
 
@@ -93,7 +93,7 @@ pub fn max_depth_mm(geometry: &PairGeometry, angle_deg: f64) -> f64 {
 
 impl CrackParams {
     /// Checks the crack against the pinion it sits on.
-    pub fn validate(&self, geometry: &PairGeometry) -> Result<(), InputError> {
+    pub(crate) fn validate(&self, geometry: &PairGeometry) -> Result<(), InputError> {
         InputError::check_non_negative("crack.depth_mm", self.depth_mm)?;
         let nu = self.angle_deg;
         if !(nu.is_finite() && nu > 0.0 && nu <= 90.0) {
@@ -135,7 +135,7 @@ impl CrackParams {
     }
 
     /// Depth \[mm\] at the fraction `z_frac` = z / L of the face width.
-    pub fn depth_at_mm(&self, z_frac: f64) -> f64 {
+    pub(crate) fn depth_at_mm(&self, z_frac: f64) -> f64 {
         let lc = self.length_pct / 100.0;
         if z_frac >= lc {
             return 0.0;
@@ -149,7 +149,7 @@ impl CrackParams {
     }
 
     /// Depth \[m\] at the centre of each of `slices` equal strips of the face.
-    pub fn slice_depths_m(&self, slices: usize) -> Vec<f64> {
+    pub(crate) fn slice_depths_m(&self, slices: usize) -> Vec<f64> {
         (0..slices)
             .map(|n| 1e-3 * self.depth_at_mm((n as f64 + 0.5) / slices as f64))
             .collect()

@@ -16,7 +16,7 @@ use crate::InputError;
 /// Minimum rim under the root circle, in units of the whole tooth depth (ha* + hf*) m: the bore
 /// radius may be at most r_f - 1.2 (ha* + hf*) m. 1.2 is AGMA 2001's backup ratio below which the rim
 /// itself deflects; the solid-blank fillet-foundation fit of Sainsot et al. does not hold there.
-pub const MIN_RIM_PER_TOOTH_DEPTH: f64 = 1.2;
+pub(crate) const MIN_RIM_PER_TOOTH_DEPTH: f64 = 1.2;
 
 /// Parameters of the pinion–gear pair. Defaults are the reference traction gear of docs/model.md section 3
 /// (representative values; the paper's own parameter table is not available).
@@ -72,7 +72,7 @@ impl Default for GearPairParams {
 }
 
 /// Involute function inv(a) = tan a - a.
-pub fn involute(angle_rad: f64) -> f64 {
+pub(crate) fn involute(angle_rad: f64) -> f64 {
     angle_rad.tan() - angle_rad
 }
 
@@ -149,14 +149,14 @@ impl WheelGeometry {
     }
 
     /// Roll length of the tip, sqrt(r_a^2 - r_b^2) \[m\].
-    pub fn tip_roll_length_m(&self) -> f64 {
+    pub(crate) fn tip_roll_length_m(&self) -> f64 {
         (self.tip_radius_m.powi(2) - self.base_radius_m.powi(2)).sqrt()
     }
 }
 
 /// A stretch of the path of contact, measured from the start of a tooth pair's engagement \[m\].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct PathSpan {
+pub(crate) struct PathSpan {
     /// Start \[m\].
     pub start_m: f64,
     /// End \[m\].
@@ -166,7 +166,7 @@ pub struct PathSpan {
 /// Where one tooth pair shares the load (double contact) or carries it alone (single contact),
 /// as distances along the line of action from the pair's start of engagement (1 <= eps < 2).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct ContactZones {
+pub(crate) struct ContactZones {
     /// Double contact at entry, with the preceding pair: [0, (eps - 1) p_b).
     pub entry_double: PathSpan,
     /// Single contact: [(eps - 1) p_b, p_b).
@@ -374,17 +374,17 @@ impl PairGeometry {
     }
 
     /// Length of the line of action between the base tangent points, a sin(alpha0) \[m\].
-    pub fn line_of_action_m(&self) -> f64 {
+    pub(crate) fn line_of_action_m(&self) -> f64 {
         self.centre_distance_m * self.pressure_angle_rad.sin()
     }
 
     /// Distance from T1 to the end of contact E (pinion tip) \[m\].
-    pub fn path_end_m(&self) -> f64 {
+    pub(crate) fn path_end_m(&self) -> f64 {
         self.path_start_m + self.path_length_m
     }
 
     /// Single and double contact zones of one tooth pair along the path of contact.
-    pub fn contact_zones(&self) -> ContactZones {
+    pub(crate) fn contact_zones(&self) -> ContactZones {
         let (pb, len) = (self.base_pitch_m, self.path_length_m);
         ContactZones {
             entry_double: PathSpan {
@@ -405,12 +405,12 @@ impl PairGeometry {
     /// Load angle alpha1 of the pinion tooth (angle between the contact force and the normal to
     /// the tooth centre line) for contact at distance `d_m` from the start of its engagement:
     /// alpha1 = (path_start + d) / r_b1 - alpha2 (roll angle minus base half angle).
-    pub fn pinion_load_angle(&self, d_m: f64) -> f64 {
+    pub(crate) fn pinion_load_angle(&self, d_m: f64) -> f64 {
         (self.path_start_m + d_m) / self.pinion.base_radius_m - self.pinion.base_half_angle_rad
     }
 
     /// Load angle alpha1 of the gear tooth meshing with it at the same contact point.
-    pub fn gear_load_angle(&self, d_m: f64) -> f64 {
+    pub(crate) fn gear_load_angle(&self, d_m: f64) -> f64 {
         (self.line_of_action_m() - self.path_start_m - d_m) / self.gear.base_radius_m
             - self.gear.base_half_angle_rad
     }

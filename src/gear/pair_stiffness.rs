@@ -39,19 +39,19 @@ use super::geometry::{PairGeometry, WheelGeometry};
 use super::quadrature::GaussLegendre;
 
 /// Normalised half thickness S(a) = h_x / r_b of the involute section labelled by `a`.
-pub fn half_thickness(alpha2: f64, a: f64) -> f64 {
+pub(crate) fn half_thickness(alpha2: f64, a: f64) -> f64 {
     a.sin() + (alpha2 - a) * a.cos()
 }
 
 /// Normalised height Y(a) = y / r_b of that section above the wheel centre.
-pub fn height(alpha2: f64, a: f64) -> f64 {
+pub(crate) fn height(alpha2: f64, a: f64) -> f64 {
     a.cos() - (alpha2 - a) * a.sin()
 }
 
 /// Section moments of a tooth between a section and the root (dimensionless, see module docs):
 /// b0 = int w / S^3, b1 = int w Y / S^3, b2 = int w Y^2 / S^3, a = int w / S, with w da = dy / r_b.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct SectionMoments {
+pub(crate) struct SectionMoments {
     /// int w / S^3.
     pub b0: f64,
     /// int w Y / S^3.
@@ -81,21 +81,21 @@ impl Add for SectionMoments {
 
 /// Bending + shear + axial compliance of a tooth loaded at load angle `alpha1`, per unit width
 /// times E: 3/2 (b0 - 2 c b1 + c^2 b2) + (1.2 (1 + nu) c^2 + s^2 / 2) a, c = cos alpha1, s = sin alpha1.
-pub fn tooth_compliance(m: &SectionMoments, alpha1: f64, poisson: f64) -> f64 {
+pub(crate) fn tooth_compliance(m: &SectionMoments, alpha1: f64, poisson: f64) -> f64 {
     let (s, c) = alpha1.sin_cos();
     1.5 * (m.b0 - 2.0 * c * m.b1 + c * c * m.b2)
         + (1.2 * (1.0 + poisson) * c * c + 0.5 * s * s) * m.a
 }
 
 /// Hertz contact compliance per unit width times E: 4 (1 - nu^2) / pi.
-pub fn hertz_compliance(poisson: f64) -> f64 {
+pub(crate) fn hertz_compliance(poisson: f64) -> f64 {
     4.0 * (1.0 - poisson * poisson) / std::f64::consts::PI
 }
 
 /// A cracked tooth section law (Tian 2004; Chen & Shao 2011): sections with h_x > h_q carry
 /// thickness h_x + h_q instead of 2 h_x.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CrackedSection {
+pub(crate) struct CrackedSection {
     /// h_q / r_b: distance of the crack tip from the centre line, normalised.
     pub h: f64,
     /// Involute label a_g above which (towards the root) sections are weakened: S(a_g) = h, or the
@@ -140,7 +140,7 @@ impl ToothBeam {
     }
 
     /// Normalised half thickness h_c / r_b at the root, where a root crack starts.
-    pub fn root_half_thickness(&self) -> f64 {
+    pub(crate) fn root_half_thickness(&self) -> f64 {
         match self.straight {
             Some(_) => self.alpha2.sin(),
             None => half_thickness(self.alpha2, self.alpha_root),
@@ -219,7 +219,7 @@ impl ToothBeam {
     }
 
     /// Closed-form moments of the straight segment below the base circle (zero if none).
-    pub fn root_moments(&self) -> SectionMoments {
+    pub(crate) fn root_moments(&self) -> SectionMoments {
         let Some((e0, e1)) = self.straight else {
             return SectionMoments::default();
         };
@@ -249,13 +249,18 @@ impl ToothBeam {
     }
 
     /// Moments from the section `lo` (the contact point, lo = -alpha1) down to the root.
-    pub fn moments_from(&self, lo: f64, rule: &GaussLegendre, max_cell: f64) -> SectionMoments {
+    pub(crate) fn moments_from(
+        &self,
+        lo: f64,
+        rule: &GaussLegendre,
+        max_cell: f64,
+    ) -> SectionMoments {
         self.root_moments() + self.cells(lo, self.alpha_root, rule, max_cell)
     }
 
     /// [`Self::moments_from`] for every entry of `lows` (monotonic), accumulated from the root side
     /// so that each cell between neighbouring contact points is integrated once.
-    pub fn moments_along(
+    pub(crate) fn moments_along(
         &self,
         lows: &[f64],
         rule: &GaussLegendre,
@@ -301,7 +306,7 @@ const SAINSOT: [[f64; 6]; 4] = [
 
 impl Fillet {
     /// The fillet foundation of `w` (h_f = r_f / r_int, theta_f the half tooth angle at the root).
-    pub fn new(w: &WheelGeometry) -> Self {
+    pub(crate) fn new(w: &WheelGeometry) -> Self {
         let hf = w.root_radius_m / w.bore_radius_m;
         let th = w.root_half_angle_rad;
         let x = |c: &[f64; 6]| {
@@ -319,7 +324,7 @@ impl Fillet {
     }
 
     /// Compliance per unit width times E at load angle `alpha1`.
-    pub fn compliance(&self, alpha1: f64) -> f64 {
+    pub(crate) fn compliance(&self, alpha1: f64) -> f64 {
         let c = alpha1.cos();
         let u = (self.base_radius_m / c - self.root_radius_m) / self.s_f;
         let t = alpha1.tan();
@@ -356,7 +361,7 @@ impl MeshModel {
 
     /// Compliance (per unit width times E) of everything except the pinion tooth beam, for
     /// contact at `d_m` from the start of engagement, given the gear tooth moments there.
-    pub fn rest_compliance(&self, d_m: f64, gear_moments: &SectionMoments) -> f64 {
+    pub(crate) fn rest_compliance(&self, d_m: f64, gear_moments: &SectionMoments) -> f64 {
         let g = &self.geometry;
         let (a_p, a_g) = (g.pinion_load_angle(d_m), g.gear_load_angle(d_m));
         hertz_compliance(g.poisson_ratio)

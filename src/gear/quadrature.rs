@@ -69,7 +69,7 @@ impl GaussLegendre {
 
     /// Calls `f(x, w)` for every node mapped to [lo, hi] with its weight scaled by (hi - lo)/2,
     /// so that the sum of w f(x) approximates the integral of f over [lo, hi].
-    pub fn for_each_node(&self, lo: f64, hi: f64, mut f: impl FnMut(f64, f64)) {
+    pub(crate) fn for_each_node(&self, lo: f64, hi: f64, mut f: impl FnMut(f64, f64)) {
         let half = 0.5 * (hi - lo);
         let mid = 0.5 * (hi + lo);
         for (&x, &w) in self.nodes.iter().zip(&self.weights) {

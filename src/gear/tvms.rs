@@ -38,7 +38,7 @@ use crate::InputError;
 pub const MIN_POINTS_PER_MESH: usize = 64;
 
 /// Largest table (z1 x points_per_mesh points, 8 bytes each).
-pub const MAX_TABLE_POINTS: u64 = 10_000_000;
+pub(crate) const MAX_TABLE_POINTS: u64 = 10_000_000;
 
 /// Resolution of the table.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -67,7 +67,7 @@ impl Default for TableParams {
 
 impl TableParams {
     /// Checks the ranges documented on the fields.
-    pub fn validate(&self) -> Result<(), InputError> {
+    pub(crate) fn validate(&self) -> Result<(), InputError> {
         for (field, v, lo, hi) in [
             (
                 "table.points_per_mesh",
@@ -276,7 +276,7 @@ impl CrackedPair {
     }
 
     /// The pair's geometry.
-    pub fn geometry(&self) -> &PairGeometry {
+    pub(crate) fn geometry(&self) -> &PairGeometry {
         &self.geometry
     }
 

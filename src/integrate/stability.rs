@@ -29,7 +29,7 @@ pub const STABILITY_LIMIT: f64 = 2.0;
 
 /// Amplification matrix of one step on the damped oscillator (module documentation), for
 /// `omega_dt = omega dt`, damping ratio `zeta` and the method parameters `psi`, `phi`.
-pub fn amplification_matrix(omega_dt: f64, zeta: f64, psi: f64, phi: f64) -> Matrix3<f64> {
+pub(crate) fn amplification_matrix(omega_dt: f64, zeta: f64, psi: f64, phi: f64) -> Matrix3<f64> {
     let w = omega_dt;
     let alpha = [-w * w, -2.0 * zeta * w, 0.0];
     let row = |base: [f64; 3], c: f64| {
@@ -48,7 +48,7 @@ pub fn amplification_matrix(omega_dt: f64, zeta: f64, psi: f64, phi: f64) -> Mat
 
 /// Spectral radius (largest eigenvalue modulus) of [`amplification_matrix`] for
 /// `psi = phi = 1/2`: above 1 the step amplifies the oscillation (unstable).
-pub fn spectral_radius(omega_dt: f64, zeta: f64) -> f64 {
+pub(crate) fn spectral_radius(omega_dt: f64, zeta: f64) -> f64 {
     amplification_matrix(omega_dt, zeta, 0.5, 0.5)
         .complex_eigenvalues()
         .iter()

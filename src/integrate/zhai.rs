@@ -113,7 +113,7 @@ impl Zhai {
 
     /// Reset to a new state (e.g. after an event or an FMU input jump): the next step is a first
     /// step again (`psi = phi = 0`), since the old `a-` does not belong to the new state.
-    pub fn restart<S: SecondOrderSystem>(
+    pub(crate) fn restart<S: SecondOrderSystem>(
         &mut self,
         system: &mut S,
         t: f64,
@@ -181,7 +181,7 @@ impl Zhai {
     /// Re-evaluate the current acceleration `a` at the current state, keeping `a-`: for a model
     /// whose external inputs changed at this instant (a co-simulation communication point), so the
     /// two-step formula goes on as in a monolithic run.
-    pub fn refresh_accelerations<S: SecondOrderSystem>(
+    pub(crate) fn refresh_accelerations<S: SecondOrderSystem>(
         &mut self,
         system: &mut S,
     ) -> Result<(), StepError<S::Error>> {
@@ -200,7 +200,7 @@ impl Zhai {
     /// Let the model update the current acceleration in place, `update(system, u, v, a)`, keeping `a-`:
     /// a cheaper [`refresh_accelerations`](Self::refresh_accelerations) for a model that knows
     /// which part of `a` its changed inputs touch. The result is checked for finiteness.
-    pub fn update_accelerations<S: SecondOrderSystem>(
+    pub(crate) fn update_accelerations<S: SecondOrderSystem>(
         &mut self,
         system: &mut S,
         update: impl FnOnce(&mut S, &[f64], &[f64], &mut [f64]),
@@ -214,7 +214,7 @@ impl Zhai {
 
     /// Change the step size. The old `a-` belongs to another step, so the next step is a first
     /// step again (`psi = phi = 0`); the current acceleration is re-evaluated.
-    pub fn set_step_size<S: SecondOrderSystem>(
+    pub(crate) fn set_step_size<S: SecondOrderSystem>(
         &mut self,
         system: &mut S,
         dt: f64,
@@ -227,7 +227,7 @@ impl Zhai {
 
     /// Set the clock to `t` \[s\] without touching the state: to land exactly on a communication
     /// point after sub-steps whose sum differs from it by rounding only.
-    pub fn set_time(&mut self, t: f64) {
+    pub(crate) fn set_time(&mut self, t: f64) {
         self.t = t;
     }
 
@@ -272,7 +272,7 @@ impl Zhai {
         self.t
     }
     /// Step size \[s\].
-    pub fn step_size(&self) -> f64 {
+    pub(crate) fn step_size(&self) -> f64 {
         self.dt
     }
     /// Steps taken since construction.
@@ -299,11 +299,11 @@ impl Zhai {
     /// window that advances): apply the same linear map to all four, then
     /// [`refresh_accelerations`](Self::refresh_accelerations) so that `a` is the model's at the
     /// new state; the two-step history `a-` goes on in the new coordinates.
-    pub fn state_mut(&mut self) -> [&mut [f64]; 4] {
+    pub(crate) fn state_mut(&mut self) -> [&mut [f64]; 4] {
         [&mut self.u, &mut self.v, &mut self.a, &mut self.a_prev]
     }
     /// Accelerations of the previous step (`a-`).
-    pub fn a_prev(&self) -> &[f64] {
+    pub(crate) fn a_prev(&self) -> &[f64] {
         &self.a_prev
     }
 }

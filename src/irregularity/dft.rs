@@ -45,7 +45,7 @@ fn twiddles(n: usize) -> Vec<Complex64> {
 ///
 /// `data.len()` must be a power of two (checked by the caller; other lengths are left untouched and
 /// `false` is returned).
-pub fn inverse_fft_in_place(data: &mut [Complex64]) -> bool {
+pub(crate) fn inverse_fft_in_place(data: &mut [Complex64]) -> bool {
     let n = data.len();
     if n < 2 {
         return true;

@@ -51,7 +51,7 @@ impl IrregularityParams {
     }
 
     /// Check every field; errors name the field (prefixed `irregularity.`), value and limit.
-    pub fn validate(&self) -> Result<(), InputError> {
+    pub(crate) fn validate(&self) -> Result<(), InputError> {
         if self.class > 6 {
             return Err(InputError::new(
                 "irregularity.class",

@@ -30,7 +30,7 @@ use super::spectrum::{band_variance_simpson, class_roughness};
 use crate::InputError;
 
 /// Most samples a profile may hold (2^23, 128 MiB for elevation and slope).
-pub const MAX_SAMPLES: usize = 1 << 23;
+pub(crate) const MAX_SAMPLES: usize = 1 << 23;
 
 /// Simpson half-panels per frequency bin (8 panels: relative error below 3e-9 on the lowest bin).
 const SIMPSON_HALF_PANELS: usize = 4;
@@ -50,7 +50,7 @@ pub struct IrregularityProfile {
 
 impl IrregularityProfile {
     /// A perfectly smooth rail: elevation and slope 0 everywhere.
-    pub fn none() -> Self {
+    pub(crate) fn none() -> Self {
         Self {
             spacing_m: 1.0,
             inv_spacing: 1.0,
@@ -105,7 +105,7 @@ impl IrregularityProfile {
 
     /// Irregularity `z_0(x)` (m, positive downward = dip of the rail) at the track position `x_m`.
     #[inline]
-    pub fn elevation_m(&self, x_m: f64) -> f64 {
+    pub(crate) fn elevation_m(&self, x_m: f64) -> f64 {
         self.sample(x_m).0
     }
 

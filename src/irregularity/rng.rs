@@ -7,18 +7,18 @@
 
 /// SplitMix64: a 64-bit counter passed through a bijective mixer; used to expand a seed.
 #[derive(Debug, Clone)]
-pub struct SplitMix64 {
+pub(crate) struct SplitMix64 {
     state: u64,
 }
 
 impl SplitMix64 {
     /// Generator starting from `seed`.
-    pub fn new(seed: u64) -> Self {
+    pub(crate) fn new(seed: u64) -> Self {
         Self { state: seed }
     }
 
     /// Next 64-bit output.
-    pub fn next_u64(&mut self) -> u64 {
+    pub(crate) fn next_u64(&mut self) -> u64 {
         self.state = self.state.wrapping_add(0x9e37_79b9_7f4a_7c15);
         let mut z = self.state;
         z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
@@ -29,13 +29,13 @@ impl SplitMix64 {
 
 /// xoshiro256**: 256-bit state, period 2^256 - 1, passes BigCrush.
 #[derive(Debug, Clone)]
-pub struct Xoshiro256StarStar {
+pub(crate) struct Xoshiro256StarStar {
     s: [u64; 4],
 }
 
 impl Xoshiro256StarStar {
     /// Generator whose state is four SplitMix64 outputs of `seed` (never all zero).
-    pub fn from_seed(seed: u64) -> Self {
+    pub(crate) fn from_seed(seed: u64) -> Self {
         let mut sm = SplitMix64::new(seed);
         Self {
             s: [sm.next_u64(), sm.next_u64(), sm.next_u64(), sm.next_u64()],
@@ -43,7 +43,7 @@ impl Xoshiro256StarStar {
     }
 
     /// Next 64-bit output.
-    pub fn next_u64(&mut self) -> u64 {
+    pub(crate) fn next_u64(&mut self) -> u64 {
         let result = self.s[1].wrapping_mul(5).rotate_left(7).wrapping_mul(9);
         let t = self.s[1] << 17;
         self.s[2] ^= self.s[0];
@@ -56,14 +56,14 @@ impl Xoshiro256StarStar {
     }
 
     /// Uniform double in `[0, 1)` from the top 53 bits (exact conversion).
-    pub fn next_f64(&mut self) -> f64 {
+    pub(crate) fn next_f64(&mut self) -> f64 {
         (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
     }
 
     /// A uniformly distributed point on the unit circle `(cos phi, sin phi)` without calling any
     /// transcendental function: rejection sampling in the unit disk, then normalisation (only
     /// IEEE-exact `+ - * / sqrt`, hence bit-reproducible).
-    pub fn next_unit_phasor(&mut self) -> (f64, f64) {
+    pub(crate) fn next_unit_phasor(&mut self) -> (f64, f64) {
         loop {
             let u = 2.0 * self.next_f64() - 1.0;
             let v = 2.0 * self.next_f64() - 1.0;

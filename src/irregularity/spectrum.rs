@@ -8,13 +8,14 @@
 //! `Omega` only. Functions here return SI values: m^2/(rad/m) (1 cm^2 = 1e-4 m^2).
 
 /// Roughness constants `A_v` (cm^2 rad/m) of classes 1 to 6.
-pub const AMERICAN_A_V_CM2_RAD_PER_M: [f64; 6] = [1.2107, 1.0181, 0.6816, 0.5376, 0.2095, 0.0339];
+pub(crate) const AMERICAN_A_V_CM2_RAD_PER_M: [f64; 6] =
+    [1.2107, 1.0181, 0.6816, 0.5376, 0.2095, 0.0339];
 
 /// The constant `k` of the American vertical spectrum (-).
-pub const AMERICAN_K: f64 = 0.25;
+pub(crate) const AMERICAN_K: f64 = 0.25;
 
 /// Cut-off spatial frequency `Omega_c` (rad/m).
-pub const AMERICAN_OMEGA_C_RAD_PER_M: f64 = 0.8245;
+pub(crate) const AMERICAN_OMEGA_C_RAD_PER_M: f64 = 0.8245;
 
 /// cm^2 to m^2.
 const CM2_TO_M2: f64 = 1e-4;
@@ -43,7 +44,7 @@ pub fn class_roughness(class: u8) -> Option<f64> {
 
 /// `int_lo^hi S dOmega` (m^2) by composite Simpson with `2 n` panels (only `+ - * /`, hence
 /// bit-reproducible; on one frequency bin of the generator 8 panels are exact to a few 1e-9).
-pub fn band_variance_simpson(class: u8, lo: f64, hi: f64, n: usize) -> f64 {
+pub(crate) fn band_variance_simpson(class: u8, lo: f64, hi: f64, n: usize) -> f64 {
     if hi.is_nan() || lo.is_nan() || hi <= lo || n == 0 {
         return 0.0;
     }

@@ -21,7 +21,7 @@ pub const DEFAULT_MAX_UNPACK_MIB: u64 = 256;
 
 /// Default [`UnpackLimits::max_ratio`]: deflate cannot compress better than about 1032:1, and
 /// real binaries and data compress 2:1 to 20:1.
-pub const DEFAULT_MAX_RATIO: u64 = 1000;
+pub(crate) const DEFAULT_MAX_RATIO: u64 = 1000;
 
 /// Limits applied while unpacking.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -70,7 +70,7 @@ impl UnpackBudget {
     }
 
     /// Bytes written so far by every archive of this budget.
-    pub fn used_bytes(&self) -> u64 {
+    pub(crate) fn used_bytes(&self) -> u64 {
         self.used_bytes.load(Ordering::SeqCst)
     }
 
@@ -233,7 +233,7 @@ pub fn unpack(archive: &Path, limits: &UnpackLimits) -> Result<TempDir, ArchiveE
 
 /// Unpacks `archive` as [`unpack`] does, counting the bytes against `budget`; errors name the
 /// archive `shown` (e.g. `system.ssp/resources/x.fmu` for an FMU unpacked from a package).
-pub fn unpack_with(
+pub(crate) fn unpack_with(
     archive: &Path,
     shown: &Path,
     budget: &UnpackBudget,

@@ -34,7 +34,7 @@ pub enum Status {
 
 impl Status {
     /// Decode the C value.
-    pub fn from_raw(raw: RawStatus) -> Self {
+    pub(crate) fn from_raw(raw: RawStatus) -> Self {
         match raw {
             0 => Self::Ok,
             1 => Self::Warning,
@@ -62,14 +62,14 @@ impl std::fmt::Display for Status {
 }
 
 /// `fmi2CallbackLogger`: variadic in C; only the C shim implements it.
-pub type CallbackLogger =
+pub(crate) type CallbackLogger =
     unsafe extern "C" fn(ComponentEnvironment, FmiString, RawStatus, FmiString, FmiString, ...);
 /// `fmi2CallbackAllocateMemory`.
-pub type CallbackAllocateMemory = unsafe extern "C" fn(usize, usize) -> *mut c_void;
+pub(crate) type CallbackAllocateMemory = unsafe extern "C" fn(usize, usize) -> *mut c_void;
 /// `fmi2CallbackFreeMemory`.
-pub type CallbackFreeMemory = unsafe extern "C" fn(*mut c_void);
+pub(crate) type CallbackFreeMemory = unsafe extern "C" fn(*mut c_void);
 /// `fmi2StepFinished`.
-pub type StepFinished = unsafe extern "C" fn(ComponentEnvironment, RawStatus);
+pub(crate) type StepFinished = unsafe extern "C" fn(ComponentEnvironment, RawStatus);
 
 /// `fmi2CallbackFunctions`.
 #[repr(C)]

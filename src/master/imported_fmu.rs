@@ -555,7 +555,7 @@ impl FmuInstance {
     }
 
     /// fmi2SetInteger.
-    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmuError> {
+    pub(crate) fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmuError> {
         self.check_lengths("fmi2SetInteger", vrs.len(), values.len())?;
         // SAFETY: component is live; both arrays have vrs.len() elements.
         let raw = unsafe {
@@ -570,7 +570,7 @@ impl FmuInstance {
     }
 
     /// fmi2GetInteger into `out`.
-    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), FmuError> {
+    pub(crate) fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), FmuError> {
         self.check_lengths("fmi2GetInteger", vrs.len(), out.len())?;
         // SAFETY: component is live; both arrays have vrs.len() elements, out is writable.
         let raw = unsafe {
@@ -585,7 +585,7 @@ impl FmuInstance {
     }
 
     /// fmi2SetBoolean.
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmuError> {
+    pub(crate) fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmuError> {
         self.check_lengths("fmi2SetBoolean", vrs.len(), values.len())?;
         let raw_values: Vec<fmi2::Boolean> = values.iter().map(|v| fmi_bool(*v)).collect();
         // SAFETY: component is live; both arrays have vrs.len() elements.
@@ -601,7 +601,7 @@ impl FmuInstance {
     }
 
     /// fmi2GetBoolean into `out`.
-    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), FmuError> {
+    pub(crate) fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), FmuError> {
         self.check_lengths("fmi2GetBoolean", vrs.len(), out.len())?;
         let mut raw_values = vec![fmi2::FMI2_FALSE; vrs.len()];
         // SAFETY: component is live; both arrays have vrs.len() elements, raw_values is writable.
@@ -621,7 +621,7 @@ impl FmuInstance {
     }
 
     /// fmi2SetString.
-    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), FmuError> {
+    pub(crate) fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), FmuError> {
         let call = "fmi2SetString";
         self.check_lengths(call, vrs.len(), values.len())?;
         let owned = values
@@ -639,7 +639,7 @@ impl FmuInstance {
 
     /// fmi2GetString (the strings are copied at once: the FMU's buffers live only until its
     /// next call).
-    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, FmuError> {
+    pub(crate) fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, FmuError> {
         let mut ptrs: Vec<fmi2::FmiString> = vec![std::ptr::null(); vrs.len()];
         // SAFETY: component is live; both arrays have vrs.len() elements, ptrs is writable.
         let raw = unsafe {
@@ -700,7 +700,11 @@ impl FmuInstance {
     }
 
     /// Get one variable by value reference and type.
-    pub fn get_value_by_ref(&mut self, vr: u32, var_type: VarType) -> Result<Value, FmuError> {
+    pub(crate) fn get_value_by_ref(
+        &mut self,
+        vr: u32,
+        var_type: VarType,
+    ) -> Result<Value, FmuError> {
         let vrs = [vr];
         Ok(match var_type {
             VarType::Real => {
@@ -844,7 +848,7 @@ impl FmuInstance {
 impl FmuInstance {
     /// fmi2SetRealInputDerivatives: derivative `orders[i]` (>= 1) of input `vrs[i]` at the
     /// current communication point is `values[i]`.
-    pub fn set_real_input_derivatives(
+    pub(crate) fn set_real_input_derivatives(
         &mut self,
         vrs: &[u32],
         orders: &[i32],
@@ -867,7 +871,7 @@ impl FmuInstance {
 
     /// fmi2GetRealOutputDerivatives into `out`: derivative `orders[i]` (>= 1) of output `vrs[i]`
     /// at the current communication point.
-    pub fn get_real_output_derivatives(
+    pub(crate) fn get_real_output_derivatives(
         &mut self,
         vrs: &[u32],
         orders: &[i32],

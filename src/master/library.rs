@@ -27,7 +27,7 @@ pub enum LibraryError {
 }
 
 /// An open shared library and its 34 FMI 2.0 functions. `dlclose` on drop.
-pub struct Library {
+pub(crate) struct Library {
     handle: *mut c_void,
     api: Fmi2Api,
     path: PathBuf,
@@ -52,7 +52,7 @@ impl Library {
     /// RTLD_LOCAL keeps the FMU's symbols out of the global namespace, so several FMUs that all
     /// export `fmi2DoStep` can be loaded side by side; RTLD_NOW reports unresolved dependencies
     /// here rather than in the middle of a run.
-    pub fn open(path: &Path) -> Result<Self, LibraryError> {
+    pub(crate) fn open(path: &Path) -> Result<Self, LibraryError> {
         let open_err = |message: String| LibraryError::Open {
             path: path.to_path_buf(),
             message,
@@ -92,7 +92,7 @@ impl Library {
     }
 
     /// The resolved functions.
-    pub fn api(&self) -> &Fmi2Api {
+    pub(crate) fn api(&self) -> &Fmi2Api {
         &self.api
     }
 

@@ -13,7 +13,7 @@ use super::fmi2::{CallbackLogger, Status};
 pub const LOG_BUFFER_BYTES: usize = 4096;
 
 /// Records kept per instance; older ones are dropped first (a long run must not grow unbounded).
-pub const MAX_LOG_RECORDS: usize = 10_000;
+pub(crate) const MAX_LOG_RECORDS: usize = 10_000;
 
 unsafe extern "C" {
     /// The variadic logger implemented in C (src/master/logger_shim.c).
@@ -28,7 +28,7 @@ unsafe extern "C" {
 }
 
 /// The logger to put into `fmi2CallbackFunctions`.
-pub fn c_logger() -> CallbackLogger {
+pub(crate) fn c_logger() -> CallbackLogger {
     locogear_fmi2_logger
 }
 
@@ -79,7 +79,7 @@ impl LogSink {
     }
 
     /// The last `n` records as display lines.
-    pub fn last_lines(&self, n: usize) -> Vec<String> {
+    pub(crate) fn last_lines(&self, n: usize) -> Vec<String> {
         let records = self.lock();
         let skip = records.len().saturating_sub(n);
         records.iter().skip(skip).map(ToString::to_string).collect()
@@ -87,7 +87,7 @@ impl LogSink {
 }
 
 /// The non-variadic callback the C shim calls with a finished message.
-pub type ForwardFn = extern "C" fn(
+pub(crate) type ForwardFn = extern "C" fn(
     ctx: *mut c_void,
     instance: *const c_char,
     status: c_int,
@@ -99,7 +99,7 @@ pub type ForwardFn = extern "C" fn(
 /// The component environment handed to the FMU. Layout shared with `struct locogear_log_env` in
 /// logger_shim.c.
 #[repr(C)]
-pub struct LogEnv {
+pub(crate) struct LogEnv {
     forward: ForwardFn,
     ctx: *mut c_void,
 }
@@ -107,7 +107,7 @@ pub struct LogEnv {
 /// Owns the environment pointer given to one FMU instance and a reference to the sink it writes
 /// to. It must outlive the instance (the FMU may log in fmi2FreeInstance), so
 /// [`super::FmuInstance`] drops it last.
-pub struct LogChannel {
+pub(crate) struct LogChannel {
     /// From `Box::into_raw`; freed in `Drop`. Its `ctx` is an `Arc::into_raw` of the sink's
     /// records, released in `Drop` too.
     env: *mut LogEnv,
@@ -116,7 +116,7 @@ pub struct LogChannel {
 
 impl LogChannel {
     /// A channel writing into `sink`.
-    pub fn new(sink: LogSink) -> Self {
+    pub(crate) fn new(sink: LogSink) -> Self {
         let ctx = Arc::into_raw(Arc::clone(&sink.records))
             .cast_mut()
             .cast::<c_void>();
@@ -125,12 +125,12 @@ impl LogChannel {
     }
 
     /// The `fmi2ComponentEnvironment` pointer (stable until the channel is dropped).
-    pub fn env_ptr(&self) -> *mut c_void {
+    pub(crate) fn env_ptr(&self) -> *mut c_void {
         self.env.cast::<c_void>()
     }
 
     /// The sink.
-    pub fn sink(&self) -> &LogSink {
+    pub(crate) fn sink(&self) -> &LogSink {
         &self.sink
     }
 }

@@ -640,7 +640,7 @@ impl Parser {
 /// FMI 2.0 (section 2.2.1, modelIdentifier) uses the identifier as the prefix of the C function
 /// names and as the file name of the binary, so anything else (a '/', a '.') is refused before
 /// it can name a file outside the FMU.
-pub fn is_c_identifier(name: &str) -> bool {
+pub(crate) fn is_c_identifier(name: &str) -> bool {
     let mut chars = name.chars();
     matches!(chars.next(), Some(c) if c.is_ascii_alphabetic() || c == '_')
         && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')

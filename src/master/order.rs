@@ -17,7 +17,7 @@
 use super::model_description::{Causality, ModelDescription};
 
 /// Whether output `name` of `md` depends on an input of the same model at the same instant.
-pub fn output_has_feedthrough(md: &ModelDescription, name: &str) -> bool {
+pub(crate) fn output_has_feedthrough(md: &ModelDescription, name: &str) -> bool {
     let Some(position) = md.variables.iter().position(|v| v.name == name) else {
         return true;
     };
@@ -45,7 +45,7 @@ pub fn output_has_feedthrough(md: &ModelDescription, name: &str) -> bool {
 /// The order (indices into the `count` components, which are in SSD order) from the component
 /// edges `(source, target)` of the connections and, per component, whether one of its connected
 /// outputs has direct feedthrough (see the module documentation).
-pub fn gauss_seidel_order(
+pub(crate) fn gauss_seidel_order(
     count: usize,
     edges: &[(usize, usize)],
     feedthrough: &[bool],

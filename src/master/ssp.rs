@@ -510,7 +510,7 @@ pub fn read_ssd(xml: &str) -> Result<SystemStructure, SspError> {
 }
 
 /// Parse the parameters of a standalone `.ssv` file (`ssv:ParameterSet`).
-pub fn read_ssv(xml: &str, file: &str) -> Result<Vec<Parameter>, SspError> {
+pub(crate) fn read_ssv(xml: &str, file: &str) -> Result<Vec<Parameter>, SspError> {
     let ssd = parse_xml(xml, file)?;
     Ok(ssd
         .system
@@ -611,7 +611,7 @@ impl XmlOut {
 }
 
 /// Write a SystemStructure.ssd (SSP 1.0 schema element order) for `ssd`.
-pub fn write_ssd(ssd: &SystemStructure) -> String {
+pub(crate) fn write_ssd(ssd: &SystemStructure) -> String {
     let mut out = XmlOut {
         writer: quick_xml::Writer::new_with_indent(Vec::new(), b' ', 2),
     };

@@ -540,7 +540,7 @@ impl System {
 
     /// As [`System::connect`], with the units of the two ends given (an SSD connector's unit
     /// where the FMU declares none); `None` takes the unit the FMU declares.
-    pub fn connect_in_units(
+    pub(crate) fn connect_in_units(
         &mut self,
         from: VarRef,
         to: VarRef,
@@ -694,7 +694,7 @@ impl System {
     }
 
     /// The declared type of `var`, if the component and variable exist.
-    pub fn start_type(&self, var: &VarRef) -> Option<VarType> {
+    pub(crate) fn start_type(&self, var: &VarRef) -> Option<VarType> {
         self.lookup(var).ok().map(|v| v.class.var_type)
     }
 
@@ -1110,7 +1110,7 @@ impl Plan {
 /// 0 and every `TIMED_EVERY`-th after it); [`Simulation::finish`] scales them to the run. Two
 /// clock readings per FMI call and component (about 60 a step for the locomotive) cost as much as
 /// a small model's exchange.
-pub const TIMED_EVERY: usize = 16;
+pub(crate) const TIMED_EVERY: usize = 16;
 
 /// Seconds since `started` (0 for an untimed step, see [`Simulation::clock`]).
 fn since(started: Option<Instant>) -> f64 {
@@ -1141,33 +1141,13 @@ impl Simulation {
     }
 
     /// Number of communication steps in the run.
-    pub fn step_count(&self) -> usize {
+    pub(crate) fn step_count(&self) -> usize {
         self.grid.steps
     }
 
     /// The recording so far.
     pub fn recording(&self) -> &Recording {
         &self.recording
-    }
-
-    /// Moves the points recorded since the last call out of the simulation (same channels, in
-    /// the same order), so that a caller that streams them on keeps constant memory; the
-    /// recording returned by [`Simulation::finish`] then holds only the points after the last
-    /// call.
-    pub fn take_recorded(&mut self) -> Recording {
-        Recording {
-            time_s: std::mem::take(&mut self.recording.time_s),
-            channels: self
-                .recording
-                .channels
-                .iter_mut()
-                .map(|c| Channel {
-                    var: c.var.clone(),
-                    unit: c.unit.clone(),
-                    values: std::mem::take(&mut c.values),
-                })
-                .collect(),
-        }
     }
 
     /// A start time when the current step is one of the timed ones (every [`TIMED_EVERY`]-th),
@@ -1352,7 +1332,7 @@ impl Simulation {
     }
 
     /// fmi2Terminate every instance, free them, and return the recording and timings.
-    pub fn finish(mut self) -> Result<RunResult, MasterError> {
+    pub(crate) fn finish(mut self) -> Result<RunResult, MasterError> {
         for instance in &mut self.instances {
             instance.terminate()?;
         }
@@ -1637,7 +1617,7 @@ impl Interpolation {
 
 /// `p^(j)(t - h)` for `j` in `0..out.len()` from the Taylor coefficients `c[k] = p^(k)(t)`, exact
 /// for a polynomial of degree < `c.len()`: `p^(j)(t - h) = sum_{k >= j} c[k] (-h)^(k-j) / (k-j)!`.
-pub fn shift_taylor(c: &[f64], h: f64, out: &mut [f64]) {
+pub(crate) fn shift_taylor(c: &[f64], h: f64, out: &mut [f64]) {
     for (j, o) in out.iter_mut().enumerate() {
         let mut sum = 0.0;
         let mut factor = 1.0; // (-h)^(k-j) / (k-j)!

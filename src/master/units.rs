@@ -11,7 +11,7 @@
 use super::model_description::{BaseUnit, UnitDefinition};
 
 /// Names of the eight SI base-unit exponents of [`BaseUnit::exponents`], in order.
-pub const BASE_UNIT_NAMES: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
+pub(crate) const BASE_UNIT_NAMES: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
 
 /// A unit name with its SI definition, if one was declared.
 #[derive(Debug, Clone, PartialEq)]
@@ -24,7 +24,7 @@ pub struct DeclaredUnit {
 
 impl DeclaredUnit {
     /// `name` with the first definition of that name found in `definitions` (in order).
-    pub fn lookup(name: &str, definitions: &[&[UnitDefinition]]) -> Self {
+    pub(crate) fn lookup(name: &str, definitions: &[&[UnitDefinition]]) -> Self {
         let base = definitions
             .iter()
             .flat_map(|defs| defs.iter())
@@ -48,7 +48,7 @@ pub struct Conversion {
 
 impl Conversion {
     /// The value in the target unit.
-    pub fn apply(&self, source: f64) -> f64 {
+    pub(crate) fn apply(&self, source: f64) -> f64 {
         self.scale * source + self.offset
     }
 }
@@ -84,7 +84,7 @@ pub enum UnitError {
 }
 
 /// The SI dimension of `base` as text (`kg m s-2`; `1` for a dimensionless unit).
-pub fn dimension_text(base: &BaseUnit) -> String {
+pub(crate) fn dimension_text(base: &BaseUnit) -> String {
     let parts: Vec<String> = base
         .exponents
         .iter()
@@ -108,7 +108,7 @@ pub fn dimension_text(base: &BaseUnit) -> String {
 /// The conversion from `from` to `to`: `Ok(None)` when none is needed (a side without a unit,
 /// the same name, or the same factor and offset), an error for incompatible or uncheckable
 /// units.
-pub fn conversion(
+pub(crate) fn conversion(
     from: Option<&DeclaredUnit>,
     to: Option<&DeclaredUnit>,
 ) -> Result<Option<Conversion>, UnitError> {
@@ -149,7 +149,9 @@ pub fn conversion(
 /// A `BaseUnit` from its attributes (`get(name)` gives an attribute's text): the exponents
 /// (integers, default 0), `factor` (default 1, finite and non-zero) and `offset` (default 0).
 /// The error names the attribute and its value.
-pub fn base_unit_from<'a>(get: impl Fn(&str) -> Option<&'a str>) -> Result<BaseUnit, String> {
+pub(crate) fn base_unit_from<'a>(
+    get: impl Fn(&str) -> Option<&'a str>,
+) -> Result<BaseUnit, String> {
     let mut exponents = [0; 8];
     for (slot, key) in exponents.iter_mut().zip(BASE_UNIT_NAMES) {
         if let Some(text) = get(key) {

@@ -26,17 +26,17 @@ use crate::signal::synthetic::GaussianNoise;
 /// DAQ noise and the traction converter's electromagnetic interference, and from the vibration of
 /// everything the model leaves out (brake rigging, cooling fans, the other axles' gears). The
 /// value puts the noise RMS over a 10 kHz band at 0.5 m/s^2.
-pub const DEFAULT_NOISE_DENSITY: f64 = 5e-3;
+pub(crate) const DEFAULT_NOISE_DENSITY: f64 = 5e-3;
 
 /// Default mounted resonance \[Hz\]: 20 kHz, a stud-mounted industrial accelerometer (below the
 /// 25 kHz Nyquist frequency of a model sampled at its 2e-5 s step).
-pub const DEFAULT_RESONANCE_HZ: f64 = 20_000.0;
+pub(crate) const DEFAULT_RESONANCE_HZ: f64 = 20_000.0;
 
 /// Default quality factor of the mounted resonance \[-\].
-pub const DEFAULT_RESONANCE_Q: f64 = 20.0;
+pub(crate) const DEFAULT_RESONANCE_Q: f64 = 20.0;
 
 /// Default output low-pass \[Hz\]: the 10 kHz upper frequency limit of the sensor.
-pub const DEFAULT_LOW_PASS_HZ: f64 = 10_000.0;
+pub(crate) const DEFAULT_LOW_PASS_HZ: f64 = 10_000.0;
 
 /// The accelerometer stage (the `[measurement.accelerometer]` table).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -72,7 +72,7 @@ impl Default for AccelerometerParams {
 
 impl AccelerometerParams {
     /// Checks the fields (frequencies against the record's rate when measuring).
-    pub fn validate(&self) -> Result<(), InputError> {
+    pub(crate) fn validate(&self) -> Result<(), InputError> {
         InputError::check_non_negative(
             "measurement.accelerometer.noise_density_m_s2_per_sqrt_hz",
             self.noise_density_m_s2_per_sqrt_hz,
@@ -91,7 +91,7 @@ impl AccelerometerParams {
     }
 
     /// The output low-pass at the record's rate `fs_hz`, if any.
-    pub fn low_pass(&self, fs_hz: f64) -> Result<Option<Cascade>, InputError> {
+    pub(crate) fn low_pass(&self, fs_hz: f64) -> Result<Option<Cascade>, InputError> {
         self.low_pass_hz
             .map(|fc| {
                 Cascade::butterworth(self.low_pass_order, fc, fs_hz)
@@ -103,7 +103,7 @@ impl AccelerometerParams {
     /// Equivalent noise bandwidth of the output low-pass at the record's rate \[Hz\]:
     /// `int_0^{fs/2} |H(f)|^2 df` of the digital filter (midpoint rule on 4096 intervals), or
     /// `fs / 2` without one.
-    pub fn noise_bandwidth_hz(&self, fs_hz: f64) -> Result<f64, InputError> {
+    pub(crate) fn noise_bandwidth_hz(&self, fs_hz: f64) -> Result<f64, InputError> {
         Ok(match self.low_pass(fs_hz)? {
             Some(lp) => {
                 let n = 4096;
@@ -118,7 +118,7 @@ impl AccelerometerParams {
 
     /// The measured signal: `x` (the true acceleration sampled at `fs_hz`) through the resonance,
     /// plus noise from `seed`, through the low-pass. Filters start from rest at sample 0.
-    pub fn measure(&self, x: &[f64], fs_hz: f64, seed: u64) -> Result<Vec<f64>, InputError> {
+    pub(crate) fn measure(&self, x: &[f64], fs_hz: f64, seed: u64) -> Result<Vec<f64>, InputError> {
         self.validate()?;
         let mut y = x.to_vec();
         if let Some(fr) = self.resonance_hz {
@@ -141,7 +141,7 @@ impl AccelerometerParams {
 /// Adds white Gaussian noise of one-sided density `density` \[unit/sqrt(Hz)\] to a record sampled
 /// at `fs_hz`: per-sample standard deviation `density sqrt(fs / 2)` (the variance spread evenly
 /// over 0 to fs / 2). Nothing is drawn when the density is zero.
-pub fn add_white_noise(x: &mut [f64], density: f64, fs_hz: f64, seed: u64) {
+pub(crate) fn add_white_noise(x: &mut [f64], density: f64, fs_hz: f64, seed: u64) {
     if density == 0.0 {
         return;
     }

@@ -18,10 +18,10 @@ use super::filter::{Cascade, rename_field};
 use crate::InputError;
 
 /// Default DAQ rate \[Hz\]: 25.6 kHz, a standard rate of vibration DAQs (2.56 x 10 kHz).
-pub const DEFAULT_DAQ_RATE_HZ: f64 = 25_600.0;
+pub(crate) const DEFAULT_DAQ_RATE_HZ: f64 = 25_600.0;
 
 /// Default input range \[m/s^2\]: +-50 g (a 100 mV/g sensor on a +-5 V input).
-pub const DEFAULT_RANGE_M_S2: f64 = 50.0 * 9.80665;
+pub(crate) const DEFAULT_RANGE_M_S2: f64 = 50.0 * 9.80665;
 
 /// Half-width of the resampling kernel \[input samples\].
 const LANCZOS_A: usize = 16;
@@ -57,7 +57,7 @@ impl Default for DaqParams {
 
 impl DaqParams {
     /// Checks the fields.
-    pub fn validate(&self) -> Result<(), InputError> {
+    pub(crate) fn validate(&self) -> Result<(), InputError> {
         InputError::check_range(
             "measurement.daq.sample_rate_hz",
             self.sample_rate_hz,
@@ -91,7 +91,7 @@ impl DaqParams {
     }
 
     /// The anti-aliasing filter at the input rate `fs_in_hz`, if any.
-    pub fn anti_alias(&self, fs_in_hz: f64) -> Result<Option<Cascade>, InputError> {
+    pub(crate) fn anti_alias(&self, fs_in_hz: f64) -> Result<Option<Cascade>, InputError> {
         if self.anti_alias_order == 0 {
             return Ok(None);
         }
@@ -106,7 +106,7 @@ impl DaqParams {
 
     /// Acquires `x` sampled at `fs_in_hz` (sample 0 at time 0): filtered, resampled at
     /// `j / sample_rate_hz` for every `j` whose kernel lies inside the record, quantised.
-    pub fn acquire(&self, x: &[f64], fs_in_hz: f64) -> Result<Vec<f64>, InputError> {
+    pub(crate) fn acquire(&self, x: &[f64], fs_in_hz: f64) -> Result<Vec<f64>, InputError> {
         self.validate()?;
         let mut y = x.to_vec();
         if let Some(aa) = self.anti_alias(fs_in_hz)? {
@@ -121,7 +121,7 @@ impl DaqParams {
 /// `x` (sampled at `fs_in`, sample 0 at time 0) evaluated at `j / fs_out`, `j = 0, 1, ...` while
 /// the interpolation kernel stays inside the record (the first `a` input samples are not enough
 /// history, so the first points are extrapolated with the kernel truncated and renormalised).
-pub fn resample(x: &[f64], fs_in_hz: f64, fs_out_hz: f64) -> Vec<f64> {
+pub(crate) fn resample(x: &[f64], fs_in_hz: f64, fs_out_hz: f64) -> Vec<f64> {
     if x.is_empty() {
         return Vec::new();
     }
@@ -164,7 +164,7 @@ fn sinc(x: f64) -> f64 {
 /// Rounds every value to the nearest of the `2^bits` levels `c LSB`,
 /// `c = -2^(bits-1) ..= 2^(bits-1) - 1`, `LSB = 2 range / 2^bits`, clipping outside the range.
 /// `bits = 0` leaves `x` unchanged.
-pub fn quantise(x: &mut [f64], bits: u32, range: f64) {
+pub(crate) fn quantise(x: &mut [f64], bits: u32, range: f64) {
     if bits == 0 {
         return;
     }

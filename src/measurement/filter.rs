@@ -21,7 +21,7 @@ use crate::InputError;
 
 /// One second-order section, transposed direct form II.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Biquad {
+pub(crate) struct Biquad {
     b: [f64; 3],
     a: [f64; 2],
 }
@@ -29,7 +29,7 @@ pub struct Biquad {
 impl Biquad {
     /// The second-order low-pass `w0^2 / (s^2 + (w0 / Q) s + w0^2)` at corner / resonance
     /// frequency `f0_hz` and quality factor `q`, sampled at `fs_hz`. Needs `0 < f0 < fs / 2`.
-    pub fn low_pass(f0_hz: f64, q: f64, fs_hz: f64) -> Result<Self, InputError> {
+    pub(crate) fn low_pass(f0_hz: f64, q: f64, fs_hz: f64) -> Result<Self, InputError> {
         InputError::check_positive("filter.q", q)?;
         InputError::check_positive("filter.sample_rate_hz", fs_hz)?;
         if !(f0_hz > 0.0 && f0_hz < 0.5 * fs_hz) {
@@ -68,7 +68,7 @@ impl Biquad {
     }
 
     /// Filters `x` in place from rest.
-    pub fn apply(&self, x: &mut [f64]) {
+    pub(crate) fn apply(&self, x: &mut [f64]) {
         let (mut z1, mut z2) = (0.0, 0.0);
         for v in x.iter_mut() {
             let input = *v;
@@ -82,14 +82,14 @@ impl Biquad {
 
 /// A cascade of second-order sections.
 #[derive(Debug, Clone, PartialEq, Default)]
-pub struct Cascade {
+pub(crate) struct Cascade {
     /// The sections, applied in order.
     pub sections: Vec<Biquad>,
 }
 
 impl Cascade {
     /// Butterworth low-pass of even order `order` (2 to 16) at the -3 dB frequency `fc_hz`.
-    pub fn butterworth(order: usize, fc_hz: f64, fs_hz: f64) -> Result<Self, InputError> {
+    pub(crate) fn butterworth(order: usize, fc_hz: f64, fs_hz: f64) -> Result<Self, InputError> {
         if order == 0 || order % 2 != 0 || order > 16 {
             return Err(InputError::new(
                 "filter.order",
@@ -118,7 +118,7 @@ impl Cascade {
     }
 
     /// Filters `x` in place from rest, section after section.
-    pub fn apply(&self, x: &mut [f64]) {
+    pub(crate) fn apply(&self, x: &mut [f64]) {
         for s in &self.sections {
             s.apply(x);
         }
@@ -127,7 +127,7 @@ impl Cascade {
 
 /// The error of a filter design with its `filter.*` field renamed to the stage's own field
 /// `prefix_hz`, `prefix_q` or `prefix_order`.
-pub fn rename_field(e: InputError, prefix: &str) -> InputError {
+pub(crate) fn rename_field(e: InputError, prefix: &str) -> InputError {
     let field = match e.field.as_str() {
         "filter.frequency_hz" => format!("{prefix}_hz"),
         "filter.q" => format!("{prefix}_q"),

@@ -57,7 +57,7 @@ impl MeasurementChain {
     }
 
     /// Checks every stage that is on.
-    pub fn validate(&self) -> Result<(), InputError> {
+    pub(crate) fn validate(&self) -> Result<(), InputError> {
         if let Some(a) = &self.accelerometer {
             a.validate()?;
         }
@@ -71,14 +71,19 @@ impl MeasurementChain {
     }
 
     /// The rate of the measured signals for an input record at `fs_in_hz` \[Hz\].
-    pub fn output_rate_hz(&self, fs_in_hz: f64) -> f64 {
+    pub(crate) fn output_rate_hz(&self, fs_in_hz: f64) -> f64 {
         self.daq.map_or(fs_in_hz, |d| d.sample_rate_hz)
     }
 
     /// One vibration channel through the accelerometer and the DAQ: `x` is the true signal
     /// sampled at `fs_in_hz` from time 0; the result is sampled at [`Self::output_rate_hz`] from
     /// time 0. `seed` is the channel's noise stream.
-    pub fn measure(&self, x: &[f64], fs_in_hz: f64, seed: u64) -> Result<Vec<f64>, InputError> {
+    pub(crate) fn measure(
+        &self,
+        x: &[f64],
+        fs_in_hz: f64,
+        seed: u64,
+    ) -> Result<Vec<f64>, InputError> {
         let sensed = match &self.accelerometer {
             Some(a) => a.measure(x, fs_in_hz, seed)?,
             None => x.to_vec(),
@@ -93,7 +98,7 @@ impl MeasurementChain {
 /// An independent seed for stream `stream` of base seed `base` (SplitMix64 finaliser of
 /// `base + (stream + 1) * golden ratio`; Steele, Lea & Flood 2014), so that every channel,
 /// replica and the tachometer draw uncorrelated noise.
-pub fn stream_seed(base: u64, stream: u64) -> u64 {
+pub(crate) fn stream_seed(base: u64, stream: u64) -> u64 {
     let mut z = base.wrapping_add(stream.wrapping_add(1).wrapping_mul(0x9E37_79B9_7F4A_7C15));
     z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
     z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);

@@ -14,12 +14,12 @@ use crate::InputError;
 use crate::signal::synthetic::GaussianNoise;
 
 /// Default pulses per revolution: 64, a common toothed wheel of traction-motor speed sensors.
-pub const DEFAULT_PULSES_PER_REV: usize = 64;
+pub(crate) const DEFAULT_PULSES_PER_REV: usize = 64;
 
 /// Default timing jitter \[s\]: 2 us standard deviation (edge noise of a magnetoresistive speed
 /// sensor at a few hundred hertz pulse rate, time-stamped by the DAQ's counter). At the 849 Hz mesh
 /// frequency it is a phase error of 0.01 rad.
-pub const DEFAULT_JITTER_S: f64 = 2e-6;
+pub(crate) const DEFAULT_JITTER_S: f64 = 2e-6;
 
 /// The tachometer stage (the `[measurement.tachometer]` table).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -53,7 +53,7 @@ pub struct PulseTrain {
 
 impl TachometerParams {
     /// Checks the fields.
-    pub fn validate(&self) -> Result<(), InputError> {
+    pub(crate) fn validate(&self) -> Result<(), InputError> {
         if !(1..=4096).contains(&self.pulses_per_rev) {
             return Err(InputError::new(
                 "measurement.tachometer.pulses_per_rev",
@@ -67,7 +67,7 @@ impl TachometerParams {
     /// The pulses of the shaft whose unwrapped angle `angle_rad[i]` (strictly increasing) is
     /// sampled at `time_s[i]`, with jitter drawn from `seed`. Fails if the jitter would reorder
     /// pulses (it must stay below a tenth of the shortest pulse interval).
-    pub fn pulses(
+    pub(crate) fn pulses(
         &self,
         time_s: &[f64],
         angle_rad: &[f64],

@@ -54,7 +54,7 @@ pub struct MotorParams {
 
 /// The reference base rotor speed (rad/s): 60 km/h on the 0.625 m wheel through the 120/23 gear
 /// (`docs/model.md` sections 3.6 and 5.4).
-pub const REFERENCE_BASE_SPEED_RAD_S: f64 = 60.0 / 3.6 / 0.625 * (120.0 / 23.0);
+pub(crate) const REFERENCE_BASE_SPEED_RAD_S: f64 = 60.0 / 3.6 / 0.625 * (120.0 / 23.0);
 
 impl Default for MotorParams {
     fn default() -> Self {
@@ -72,7 +72,7 @@ impl Default for MotorParams {
 
 impl MotorParams {
     /// Checks every field; errors are named `motor.<field>`.
-    pub fn validate(&self) -> Result<(), InputError> {
+    pub(crate) fn validate(&self) -> Result<(), InputError> {
         InputError::check_positive("motor.rated_power_w", self.rated_power_w)?;
         InputError::check_positive("motor.base_speed_rad_s", self.base_speed_rad_s)?;
         InputError::check_positive("motor.time_constant_s", self.time_constant_s)?;
@@ -91,24 +91,24 @@ impl MotorParams {
     }
 
     /// Maximum torque `T_max = P / omega_b` (N m): 8,625 N m for the reference motor.
-    pub fn max_torque_nm(&self) -> f64 {
+    pub(crate) fn max_torque_nm(&self) -> f64 {
         self.rated_power_w / self.base_speed_rad_s
     }
 
     /// Torque limit `T_lim = P / max(|omega_r|, omega_b)` (N m) at rotor speed `omega_r` (rad/s).
-    pub fn torque_limit_nm(&self, rotor_speed_rad_s: f64) -> f64 {
+    pub(crate) fn torque_limit_nm(&self, rotor_speed_rad_s: f64) -> f64 {
         self.rated_power_w / rotor_speed_rad_s.abs().max(self.base_speed_rad_s)
     }
 
     /// The demand clamped to the characteristic, `clamp(T*, -T_lim, T_lim)` (N m).
-    pub fn clamped_demand_nm(&self, demand_nm: f64, rotor_speed_rad_s: f64) -> f64 {
+    pub(crate) fn clamped_demand_nm(&self, demand_nm: f64, rotor_speed_rad_s: f64) -> f64 {
         let limit = self.torque_limit_nm(rotor_speed_rad_s);
         demand_nm.clamp(-limit, limit)
     }
 
     /// Stator frequency `f_s = p omega_r / (2 pi) + f_sl T / T_max` (Hz) at rotor speed `omega_r`
     /// and mean torque `T`.
-    pub fn stator_frequency_hz(&self, rotor_speed_rad_s: f64, torque_nm: f64) -> f64 {
+    pub(crate) fn stator_frequency_hz(&self, rotor_speed_rad_s: f64, torque_nm: f64) -> f64 {
         f64::from(self.pole_pairs) * rotor_speed_rad_s / TAU
             + self.slip_frequency_hz * torque_nm / self.max_torque_nm()
     }
@@ -150,7 +150,7 @@ pub struct TractionMotor {
 
 impl TractionMotor {
     /// A motor at rest (no torque, stator angle 0) with validated parameters.
-    pub fn new(params: MotorParams) -> Result<Self, InputError> {
+    pub(crate) fn new(params: MotorParams) -> Result<Self, InputError> {
         params.validate()?;
         Ok(Self {
             params,
@@ -175,7 +175,7 @@ impl TractionMotor {
     }
 
     /// Steady state for the demand `T*` at rotor speed `omega_r`: `T = clamp(T*, -T_lim, T_lim)`.
-    pub fn seat(&mut self, demand_nm: f64, rotor_speed_rad_s: f64) {
+    pub(crate) fn seat(&mut self, demand_nm: f64, rotor_speed_rad_s: f64) {
         self.torque_nm = self.params.clamped_demand_nm(demand_nm, rotor_speed_rad_s);
     }
 
@@ -215,7 +215,7 @@ impl TractionMotor {
     /// The time derivatives of [`TractionMotor::outputs`] now, with the demand and the rotor speed
     /// held: `T' = (T_d - T) / tau`, `T_e' = T' (1 + r) + T r'(theta_s) 2 pi f_s`,
     /// `f_s' = f_sl T' / T_max`, `P_ag' = 2 pi (T_e' f_s + T_e f_s') / p`, `T_lim' = 0`.
-    pub fn rates(&self, demand_nm: f64, rotor_speed_rad_s: f64) -> MotorOutputs {
+    pub(crate) fn rates(&self, demand_nm: f64, rotor_speed_rad_s: f64) -> MotorOutputs {
         let p = &self.params;
         let target = p.clamped_demand_nm(demand_nm, rotor_speed_rad_s);
         let torque_rate = (target - self.torque_nm) / p.time_constant_s;

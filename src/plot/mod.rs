@@ -74,7 +74,7 @@ impl Series {
     }
 
     /// The same series drawn with a marker at every point.
-    pub fn with_markers(mut self) -> Self {
+    pub(crate) fn with_markers(mut self) -> Self {
         self.style = SeriesStyle::LineWithMarkers;
         self
     }
@@ -181,7 +181,12 @@ pub enum PlotError {
 
 /// Writes a square icon of `size_px` pixels: a gear wheel (`teeth` teeth) above `label`, in a
 /// rounded frame. The FMU packages carry one as `model.png` (src/fmi/package.rs).
-pub fn save_icon_png(path: &Path, label: &str, teeth: u32, size_px: u32) -> Result<(), PlotError> {
+pub(crate) fn save_icon_png(
+    path: &Path,
+    label: &str,
+    teeth: u32,
+    size_px: u32,
+) -> Result<(), PlotError> {
     REGISTER_FONT.call_once(|| {
         // The font bytes are a valid TTF shipped with the crate; failure would be a build defect.
         let _ = plotters::style::register_font(FONT_FAMILY, FontStyle::Normal, FONT);
@@ -375,7 +380,7 @@ impl AxisFormat {
 
     /// `label` with the scale in its unit: `mesh stiffness [N/m]` -> `mesh stiffness [GN/m]`
     /// for an SI prefix that fits the unit, else `... [-] (x 1e9)`.
-    pub fn axis_label(&self, label: &str) -> String {
+    pub(crate) fn axis_label(&self, label: &str) -> String {
         if self.exponent == 0 {
             return label.to_string();
         }

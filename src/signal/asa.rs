@@ -68,7 +68,7 @@ impl Default for Interpolation {
 
 /// Largest angle points per revolution: 2^16, far finer than any gear mesh needs (the reference
 /// gear's 120 teeth leave 546 points per tooth), and one record of it per revolution stays small.
-pub const MAX_POINTS_PER_REV: usize = 1 << 16;
+pub(crate) const MAX_POINTS_PER_REV: usize = 1 << 16;
 
 /// Settings of the angular synchronous average.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -38,17 +38,17 @@ use std::f64::consts::PI;
 use crate::InputError;
 
 /// Passband edge as a fraction of the output rate: content up to `0.4 fs_out` is kept.
-pub const PASSBAND_FRACTION: f64 = 0.4;
+pub(crate) const PASSBAND_FRACTION: f64 = 0.4;
 /// Stopband edge as a fraction of the output rate: the output Nyquist frequency.
-pub const STOPBAND_FRACTION: f64 = 0.5;
+pub(crate) const STOPBAND_FRACTION: f64 = 0.5;
 /// Stopband attenuation the design aims at (dB); the guaranteed figure is
 /// [`GUARANTEED_ATTENUATION_DB`].
-pub const DESIGN_ATTENUATION_DB: f64 = 70.0;
+pub(crate) const DESIGN_ATTENUATION_DB: f64 = 70.0;
 /// Stopband attenuation the decimator guarantees from `0.5 fs_out` up (dB), checked in the tests.
 pub const GUARANTEED_ATTENUATION_DB: f64 = 60.0;
 /// Largest decimation factor: the filter has `44 M + 1` taps and keeps as many rows, so
 /// `M = 1000` (a 50 Hz output at the 2e-5 s reference step) holds 44,001 rows.
-pub const MAX_FACTOR: usize = 1000;
+pub(crate) const MAX_FACTOR: usize = 1000;
 
 /// Modified Bessel function of the first kind, order 0, by its power series
 /// `I0(x) = sum_k ((x/2)^k / k!)^2` (Abramowitz & Stegun 9.6.12), summed until the terms fall
@@ -131,7 +131,7 @@ pub fn magnitude(taps: &[f64], f_cycles_per_sample: f64) -> f64 {
 }
 
 /// Where a [`Decimator`] hands each output row: `emit(t_s, row)`; an error stops the stream.
-pub type Emit<'a, E> = dyn FnMut(f64, &[f64]) -> Result<(), E> + 'a;
+pub(crate) type Emit<'a, E> = dyn FnMut(f64, &[f64]) -> Result<(), E> + 'a;
 
 /// Streaming decimator of rows of `width` channels (module doc). Push the rows of a uniformly
 /// sampled record in time order with [`Decimator::push`], then call [`Decimator::finish`] once;
@@ -174,7 +174,7 @@ impl Decimator {
     }
 
     /// The decimation factor `M`.
-    pub fn factor(&self) -> usize {
+    pub(crate) fn factor(&self) -> usize {
         self.factor
     }
 

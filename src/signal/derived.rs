@@ -137,7 +137,7 @@ impl OrderSets {
     }
 
     /// The first-order sidebands of the mesh fundamental, `z - 1` and `z + 1` (those that exist).
-    pub fn fundamental_sidebands(&self) -> Vec<usize> {
+    pub(crate) fn fundamental_sidebands(&self) -> Vec<usize> {
         let z = self.mesh[0];
         [z.wrapping_sub(1), z + 1]
             .into_iter()

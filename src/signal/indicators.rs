@@ -17,7 +17,7 @@ use super::spectrum::{OrderFft, keep_order_bins, zero_order_bins};
 use crate::InputError;
 
 /// Root mean square `sqrt(sum x^2 / N)`.
-pub fn rms(x: &[f64]) -> f64 {
+pub(crate) fn rms(x: &[f64]) -> f64 {
     (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt()
 }
 
@@ -56,7 +56,7 @@ pub fn crest_factor(x: &[f64]) -> f64 {
 }
 
 /// Peak-to-peak `max x - min x`.
-pub fn peak_to_peak(x: &[f64]) -> f64 {
+pub(crate) fn peak_to_peak(x: &[f64]) -> f64 {
     let (lo, hi) = x
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
@@ -67,19 +67,19 @@ pub fn peak_to_peak(x: &[f64]) -> f64 {
 
 /// FM0 (Stewart 1977): peak-to-peak of the average over the sum of the mesh-harmonic amplitudes,
 /// `PP(a) / sum_h A_{h z}`.
-pub fn fm0(average: &[f64], mesh_amplitudes: &[f64]) -> f64 {
+pub(crate) fn fm0(average: &[f64], mesh_amplitudes: &[f64]) -> f64 {
     peak_to_peak(average) / mesh_amplitudes.iter().sum::<f64>()
 }
 
 /// Energy ratio (Swansson 1980): `RMS(d) / RMS(r)` of the difference and regular signals.
-pub fn energy_ratio(difference: &[f64], regular: &[f64]) -> f64 {
+pub(crate) fn energy_ratio(difference: &[f64], regular: &[f64]) -> f64 {
     rms(difference) / rms(regular)
 }
 
 /// Sideband level factor (Lebold et al. 2000): sum of the first-order sideband amplitudes about
 /// the mesh fundamental over the standard deviation of the average,
 /// `(A_{z-1} + A_{z+1}) / std(a)` (the RMS of the average about its mean).
-pub fn sideband_level_factor(sideband_amplitudes: &[f64], average: &[f64]) -> f64 {
+pub(crate) fn sideband_level_factor(sideband_amplitudes: &[f64], average: &[f64]) -> f64 {
     let m = mean(average);
     let std =
         (average.iter().map(|v| (v - m) * (v - m)).sum::<f64>() / average.len() as f64).sqrt();
@@ -89,7 +89,7 @@ pub fn sideband_level_factor(sideband_amplitudes: &[f64], average: &[f64]) -> f6
 /// Kurtosis of the Teager-Kaiser energy operator `e_j = a_j^2 - a_{j-1} a_{j+1}` of the average
 /// (circular, the average is periodic; Ma, "Energy operator and other demodulation approaches to
 /// gear defect detection", 49th MFPT meeting, 1995; Lebold et al. 2000).
-pub fn energy_operator_kurtosis(average: &[f64]) -> f64 {
+pub(crate) fn energy_operator_kurtosis(average: &[f64]) -> f64 {
     let n = average.len();
     let eo: Vec<f64> = (0..n)
         .map(|j| {
@@ -129,19 +129,8 @@ pub fn running_normalized_kurtosis<R: AsRef<[f64]>>(records: &[R]) -> Vec<f64> {
         .collect()
 }
 
-/// Envelope of `record` band-passed to the orders `band`, via the analytic signal: keep the
-/// band's positive-order bins doubled, drop everything else, inverse FFT, modulus
-/// (Hilbert transform by FFT; Randall 2011, sec. 3.3.2).
-pub fn band_envelope(
-    fft: &OrderFft,
-    record: &[f64],
-    band: &[usize],
-) -> Result<Vec<f64>, InputError> {
-    band_envelope_of_spectrum(fft, fft.forward(record)?, band)
-}
-
 /// [`band_envelope`] from the record's DFT `spec`.
-pub fn band_envelope_of_spectrum(
+pub(crate) fn band_envelope_of_spectrum(
     fft: &OrderFft,
     mut spec: Vec<Complex64>,
     band: &[usize],
@@ -196,7 +185,7 @@ pub struct FrequencyStats {
 
 impl FrequencyStats {
     /// Statistics of `s[k]` at frequencies `f[k]` (equal lengths, K >= 2).
-    pub fn compute(f: &[f64], s: &[f64]) -> Self {
+    pub(crate) fn compute(f: &[f64], s: &[f64]) -> Self {
         let k = s.len() as f64;
         let p12 = mean(s);
         let central = |p: i32| s.iter().map(|v| (v - p12).powi(p)).sum::<f64>();
@@ -285,7 +274,7 @@ pub struct Indicators {
 impl Indicators {
     /// All indicators from the average `asa_average`, its order amplitudes `amplitudes`
     /// (`A_0..=A_{M/2}`), its derived signals, and the run's per-revolution `records`.
-    pub fn compute<R: AsRef<[f64]>>(
+    pub(crate) fn compute<R: AsRef<[f64]>>(
         fft: &OrderFft,
         asa_average: &[f64],
         amplitudes: &[f64],
@@ -357,7 +346,7 @@ impl Indicators {
 /// How the unit of an indicator follows from the unit `[x]` of the analysed signal: `[x]^power`
 /// times a shaft order (cycles per revolution of the tachometer shaft) to `order_power`.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct IndicatorUnit {
+pub(crate) struct IndicatorUnit {
     /// Power of the signal unit (0 for a dimensionless indicator; 0.5 for p17's `sqrt s_k`).
     pub signal_power: f64,
     /// Power of the shaft order.
@@ -367,7 +356,7 @@ pub struct IndicatorUnit {
 impl IndicatorUnit {
     /// The unit as text for a signal in `signal_unit` (e.g. `m/s2`): `-` when dimensionless,
     /// `m/s2`, `(m/s2)^2`, `order`, `order (m/s2)^0.5`.
-    pub fn text(&self, signal_unit: &str) -> String {
+    pub(crate) fn text(&self, signal_unit: &str) -> String {
         let x = if signal_unit.is_empty() {
             "signal unit"
         } else {
@@ -398,7 +387,7 @@ impl IndicatorUnit {
 /// unit, description)`. The spectral statistics of Lei, He & Zi (2008) take the order
 /// amplitudes `s_k` (signal unit) at the orders `f_k`; several of them are not dimensionless
 /// (p17 has `sqrt s`, so p21..p24 carry powers of the signal unit and change with it).
-pub fn indicator_legend() -> Vec<(&'static str, IndicatorUnit, &'static str)> {
+pub(crate) fn indicator_legend() -> Vec<(&'static str, IndicatorUnit, &'static str)> {
     let u = |signal_power: f64, order_power: i32| IndicatorUnit {
         signal_power,
         order_power,
@@ -564,7 +553,7 @@ fn record_kurtoses<R: AsRef<[f64]>>(
 }
 
 /// Orders of the NB4 band `z - w ..= z + w`, clipped to `1..=nyquist`.
-pub fn nb4_band(mesh_order: usize, half_band: Option<usize>, nyquist: usize) -> Vec<usize> {
+pub(crate) fn nb4_band(mesh_order: usize, half_band: Option<usize>, nyquist: usize) -> Vec<usize> {
     let w = half_band.unwrap_or(mesh_order / 2);
     (mesh_order.saturating_sub(w).max(1)..=(mesh_order + w).min(nyquist)).collect()
 }

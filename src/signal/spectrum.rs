@@ -56,7 +56,7 @@ impl OrderFft {
     }
 
     /// Highest order represented, `M / 2` (the Nyquist order).
-    pub fn nyquist_order(&self) -> usize {
+    pub(crate) fn nyquist_order(&self) -> usize {
         self.len / 2
     }
 
@@ -70,7 +70,7 @@ impl OrderFft {
 
     /// Inverse DFT divided by `M`, real part (the input must be conjugate-symmetric, as every
     /// spectrum filtered by [`zero_order_bins`] or [`keep_order_bins`] is).
-    pub fn inverse_real(&self, mut spec: Vec<Complex64>) -> Result<Vec<f64>, InputError> {
+    pub(crate) fn inverse_real(&self, mut spec: Vec<Complex64>) -> Result<Vec<f64>, InputError> {
         self.check_len(spec.len())?;
         self.inverse.process(&mut spec);
         let scale = 1.0 / self.len as f64;
@@ -78,7 +78,10 @@ impl OrderFft {
     }
 
     /// Complex inverse DFT divided by `M` (for analytic signals).
-    pub fn inverse_complex(&self, mut spec: Vec<Complex64>) -> Result<Vec<Complex64>, InputError> {
+    pub(crate) fn inverse_complex(
+        &self,
+        mut spec: Vec<Complex64>,
+    ) -> Result<Vec<Complex64>, InputError> {
         self.check_len(spec.len())?;
         self.inverse.process(&mut spec);
         let scale = 1.0 / self.len as f64;
@@ -126,7 +129,7 @@ pub fn order_amplitudes(spec: &[Complex64]) -> Vec<f64> {
 
 /// The DFT bins that carry shaft order `k` in a spectrum of length `m`: `k` and `m - k`
 /// (one bin for `k = 0` and `k = m/2`).
-pub fn order_bins(k: usize, m: usize) -> Result<(usize, Option<usize>), InputError> {
+pub(crate) fn order_bins(k: usize, m: usize) -> Result<(usize, Option<usize>), InputError> {
     if 2 * k > m {
         return Err(InputError::new(
             "spectrum.order",
@@ -139,7 +142,7 @@ pub fn order_bins(k: usize, m: usize) -> Result<(usize, Option<usize>), InputErr
 }
 
 /// Sets both bins of every listed order to zero (the waveform stays real).
-pub fn zero_order_bins(spec: &mut [Complex64], orders: &[usize]) -> Result<(), InputError> {
+pub(crate) fn zero_order_bins(spec: &mut [Complex64], orders: &[usize]) -> Result<(), InputError> {
     let m = spec.len();
     for &k in orders {
         let (b, mirror) = order_bins(k, m)?;
@@ -152,7 +155,7 @@ pub fn zero_order_bins(spec: &mut [Complex64], orders: &[usize]) -> Result<(), I
 }
 
 /// Zeroes every bin except both bins of the listed orders.
-pub fn keep_order_bins(spec: &mut [Complex64], orders: &[usize]) -> Result<(), InputError> {
+pub(crate) fn keep_order_bins(spec: &mut [Complex64], orders: &[usize]) -> Result<(), InputError> {
     let m = spec.len();
     let mut keep = vec![false; m];
     for &k in orders {

@@ -25,7 +25,7 @@ impl SpeedProfile {
     }
 
     /// Shaft speed [rad/s].
-    pub fn speed_rad_s(&self, t: f64) -> f64 {
+    pub(crate) fn speed_rad_s(&self, t: f64) -> f64 {
         TAU * self.mean_hz * (1.0 + self.depth * (TAU * self.modulation_hz * t).sin())
     }
 

@@ -104,7 +104,7 @@ pub struct VehicleTrackCore<T> {
 
 impl<T: TrackModel> VehicleTrackCore<T> {
     /// Couples the parts; the rearmost wheelset starts at track position `rear_wheel_start_m`.
-    pub fn new(
+    pub(crate) fn new(
         vehicle: Vehicle,
         track: T,
         contact: ContactModel,
@@ -137,11 +137,11 @@ impl<T: TrackModel> VehicleTrackCore<T> {
         &self.contact
     }
     /// The contacts at the last evaluation.
-    pub fn last_contact(&self) -> &ContactSnapshot {
+    pub(crate) fn last_contact(&self) -> &ContactSnapshot {
         &self.last
     }
     /// Track position of wheelset `k` at zero displacement (m).
-    pub fn wheel_origin_m(&self) -> &[f64; AXLES] {
+    pub(crate) fn wheel_origin_m(&self) -> &[f64; AXLES] {
         &self.wheel_origin_m
     }
 
@@ -162,7 +162,7 @@ impl<T: TrackModel> VehicleTrackCore<T> {
 
     /// Accelerations of bodies and track for the drive loads `drives`.
     #[allow(clippy::too_many_arguments)]
-    pub fn evaluate(
+    pub(crate) fn evaluate(
         &mut self,
         body_u: &[f64],
         body_v: &[f64],
@@ -220,7 +220,7 @@ impl<T: TrackModel> VehicleTrackCore<T> {
     /// loads, so a change of drive loads at a communication point needs only the vehicle equations
     /// again: the result equals a full evaluation bit for bit at a fraction of its cost (the track
     /// is three quarters of an evaluation).
-    pub fn reevaluate_bodies(
+    pub(crate) fn reevaluate_bodies(
         &mut self,
         body_u: &[f64],
         body_v: &[f64],
@@ -239,7 +239,7 @@ impl<T: TrackModel> VehicleTrackCore<T> {
     }
 
     /// Name of DOF `i` of the `[bodies | track]` layout.
-    pub fn dof_name(&self, i: usize) -> String {
+    pub(crate) fn dof_name(&self, i: usize) -> String {
         if i < BODY_DOFS {
             dofs::dof_name(i)
         } else {
@@ -248,12 +248,12 @@ impl<T: TrackModel> VehicleTrackCore<T> {
     }
 
     /// Mutable access to the track (static solves).
-    pub fn track_mut(&mut self) -> &mut T {
+    pub(crate) fn track_mut(&mut self) -> &mut T {
         &mut self.track
     }
 
     /// The irregularity profile.
-    pub fn profile(&self) -> &IrregularityProfile {
+    pub(crate) fn profile(&self) -> &IrregularityProfile {
         &self.profile
     }
 
@@ -292,7 +292,7 @@ pub struct ExternalDriveLocomotive<T> {
 
 impl<T: TrackModel> ExternalDriveLocomotive<T> {
     /// Wraps a core with zero drive loads.
-    pub fn new(core: VehicleTrackCore<T>) -> Self {
+    pub(crate) fn new(core: VehicleTrackCore<T>) -> Self {
         Self {
             core,
             drive_loads: [DriveLoads::default(); AXLES],
@@ -315,20 +315,23 @@ impl<T: TrackModel> ExternalDriveLocomotive<T> {
 
     /// Accelerations after the drive loads changed, at the state of the last evaluation (see
     /// [`VehicleTrackCore::reevaluate_bodies`]): the track part of `a` is kept.
-    pub fn refresh_drive_loads(&mut self, u: &[f64], v: &[f64], a: &mut [f64]) {
+    pub(crate) fn refresh_drive_loads(&mut self, u: &[f64], v: &[f64], a: &mut [f64]) {
         let (ba, _) = a.split_at_mut(BODY_DOFS);
         self.core
             .reevaluate_bodies(&u[..BODY_DOFS], &v[..BODY_DOFS], &self.drive_loads, ba);
     }
 
     /// Name of DOF `i`.
-    pub fn dof_name(&self, i: usize) -> String {
+    pub(crate) fn dof_name(&self, i: usize) -> String {
         self.core.dof_name(i)
     }
 
     /// After a step of `z`: advance a travelling track window if it is due (see
     /// [`MonolithicLocomotive::advance_track_window`]). Returns whether it advanced.
-    pub fn advance_track_window(&mut self, z: &mut Zhai) -> Result<bool, StepError<SimError>> {
+    pub(crate) fn advance_track_window(
+        &mut self,
+        z: &mut Zhai,
+    ) -> Result<bool, StepError<SimError>> {
         if self.core.shift_track_window(z, BODY_DOFS) == 0 {
             return Ok(false);
         }
@@ -338,7 +341,7 @@ impl<T: TrackModel> ExternalDriveLocomotive<T> {
 }
 
 /// Index of the first track DOF in the [`MonolithicLocomotive`] state.
-pub const LOCOMOTIVE_TRACK_START: usize = BODY_DOFS + AXLES;
+pub(crate) const LOCOMOTIVE_TRACK_START: usize = BODY_DOFS + AXLES;
 
 /// The monolithic locomotive: core plus four drive units. State `[bodies 33 | pinions 4 | track]`.
 #[derive(Debug, Clone)]
@@ -354,7 +357,7 @@ pub struct MonolithicLocomotive<T, K> {
 
 impl<T: TrackModel, K: MeshStiffness> MonolithicLocomotive<T, K> {
     /// Assembles the core and the drive units.
-    pub fn new(core: VehicleTrackCore<T>, drives: [DriveUnit<K>; AXLES]) -> Self {
+    pub(crate) fn new(core: VehicleTrackCore<T>, drives: [DriveUnit<K>; AXLES]) -> Self {
         Self {
             core,
             drives,
@@ -369,7 +372,7 @@ impl<T: TrackModel, K: MeshStiffness> MonolithicLocomotive<T, K> {
     }
 
     /// Mesh states at the last evaluation.
-    pub fn last_mesh(&self) -> &[MeshState; AXLES] {
+    pub(crate) fn last_mesh(&self) -> &[MeshState; AXLES] {
         &self.last_mesh
     }
 
@@ -401,7 +404,10 @@ impl<T: TrackModel, K: MeshStiffness> MonolithicLocomotive<T, K> {
     /// rearmost wheelset has run past its range ([`crate::track::TrackWindow`]); the accelerations
     /// are then re-evaluated at the shifted state (the previous ones are shifted with it). Returns
     /// whether it advanced; a no-op for a fixed track.
-    pub fn advance_track_window(&mut self, z: &mut Zhai) -> Result<bool, StepError<SimError>> {
+    pub(crate) fn advance_track_window(
+        &mut self,
+        z: &mut Zhai,
+    ) -> Result<bool, StepError<SimError>> {
         if self.core.shift_track_window(z, LOCOMOTIVE_TRACK_START) == 0 {
             return Ok(false);
         }
@@ -410,7 +416,7 @@ impl<T: TrackModel, K: MeshStiffness> MonolithicLocomotive<T, K> {
     }
 
     /// Name of DOF `i`.
-    pub fn dof_name(&self, i: usize) -> String {
+    pub(crate) fn dof_name(&self, i: usize) -> String {
         match i {
             0..BODY_DOFS => dofs::dof_name(i),
             BODY_DOFS..LOCOMOTIVE_TRACK_START => dofs::dof_name(i),

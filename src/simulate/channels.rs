@@ -148,14 +148,6 @@ impl<W: std::io::Write> CsvChannelWriter<W> {
         out.write_all(line.as_bytes())?;
         Ok(Self { out, line })
     }
-
-    /// The same columns for all channels of [`channel_specs`].
-    pub fn with_all_channels(out: W) -> std::io::Result<Self> {
-        let specs = channel_specs();
-        let names: Vec<String> = specs.iter().map(|(n, _)| n.clone()).collect();
-        let units: Vec<&str> = specs.iter().map(|(_, u)| *u).collect();
-        Self::new(out, &names, &units)
-    }
 }
 
 impl<W: std::io::Write> ChannelSink for CsvChannelWriter<W> {
@@ -205,7 +197,7 @@ pub fn number_text(x: f64) -> String {
 /// Other names of recorded channels, as railway engineers call them: `(alias, channel)` with
 /// `{k}` the axle 1..=4. The axle-box acceleration is the wheelset's (the model's axle box moves
 /// with its wheelset, docs/model.md section 5).
-pub const CHANNEL_ALIASES: [(&str, &str); 2] = [
+pub(crate) const CHANNEL_ALIASES: [(&str, &str); 2] = [
     ("axlebox[{k}].acc_z", "wheelset[{k}].acc_z"),
     ("axlebox[{k}].acc_x", "wheelset[{k}].acc_x"),
 ];
@@ -225,7 +217,7 @@ pub fn canonical_channel_name(name: &str) -> String {
 
 /// Whether `name` matches the glob `pattern`: `*` any run of characters, `?` one character,
 /// everything else (brackets too) literally, so `motor[*].acc_z` matches `motor[1].acc_z`.
-pub fn glob_matches(pattern: &str, name: &str) -> bool {
+pub(crate) fn glob_matches(pattern: &str, name: &str) -> bool {
     let (p, n): (Vec<char>, Vec<char>) = (pattern.chars().collect(), name.chars().collect());
     // Iterative matcher with one backtrack point (the last `*`).
     let (mut i, mut j) = (0, 0);
@@ -320,7 +312,7 @@ impl<S: ChannelSink> ChannelSink for SelectedChannels<S> {
 
 impl Channels {
     /// Only the channels `columns` (indices, e.g. from [`select_channels`]), in that order.
-    pub fn select(&self, columns: &[usize]) -> Channels {
+    pub(crate) fn select(&self, columns: &[usize]) -> Channels {
         Channels {
             names: columns.iter().map(|&c| self.names[c].clone()).collect(),
             units: columns.iter().map(|&c| self.units[c]).collect(),
@@ -332,7 +324,7 @@ impl Channels {
 
 /// Fills `row` with one sample of every channel (in [`channel_specs`] order) from the state
 /// `(u, v, a)`; `start_position_m` is the car body's track position at zero displacement.
-pub fn sample_row<T: TrackModel, K: MeshStiffness>(
+pub(crate) fn sample_row<T: TrackModel, K: MeshStiffness>(
     system: &MonolithicLocomotive<T, K>,
     u: &[f64],
     v: &[f64],

@@ -40,7 +40,7 @@ pub struct SteadyState {
 impl<T: TrackModel> VehicleTrackCore<T> {
     /// Static equilibrium in steady running at `speed_m_s` with the drive loads `drives` and the
     /// creep forces `creep_n` (they must balance the coupler force for a true steady state).
-    pub fn steady_state(
+    pub(crate) fn steady_state(
         &mut self,
         speed_m_s: f64,
         drives: &[DriveLoads; AXLES],
@@ -151,7 +151,7 @@ impl<T: TrackModel> VehicleTrackCore<T> {
 /// Steady drive loads for the motor torque `torque_nm` on every drive, and the creep forces that
 /// balance them: mesh force `F = T / r_b1` along each line of action `n` (`+F n` on the gear,
 /// `-F n` on the pinion centre), gear torque `r_b2 F`, creep force `r_b2 F / R`.
-pub fn steady_drive_loads(
+pub(crate) fn steady_drive_loads(
     lines: &[LineOfAction; AXLES],
     rb1_m: f64,
     rb2_m: f64,
@@ -190,7 +190,7 @@ pub struct LocomotiveInitial {
 impl<T: TrackModel, K: MeshStiffness> MonolithicLocomotive<T, K> {
     /// Steady drive loads for the motor torque `torque_nm` on every drive
     /// ([`steady_drive_loads`]).
-    pub fn steady_drive_loads(&self, torque_nm: f64) -> ([DriveLoads; AXLES], [f64; AXLES]) {
+    pub(crate) fn steady_drive_loads(&self, torque_nm: f64) -> ([DriveLoads; AXLES], [f64; AXLES]) {
         let radius = self.core.contact().wheel_radius_m();
         let lines = std::array::from_fn(|k| self.drives[k].line_of_action());
         let (rb1, rb2) = self.drives[0].base_radii_m();
@@ -199,7 +199,7 @@ impl<T: TrackModel, K: MeshStiffness> MonolithicLocomotive<T, K> {
 
     /// Steady running at `speed_m_s` with the motor torque `torque_nm` on every drive; also sets
     /// [`MonolithicLocomotive::motor_torque_nm`].
-    pub fn initial_state(
+    pub(crate) fn initial_state(
         &mut self,
         speed_m_s: f64,
         torque_nm: f64,

@@ -31,12 +31,12 @@ pub const DEFAULT_SAMPLE_RATE_HZ: f64 = 10_000.0;
 
 /// Mesh harmonics the output rate must keep (with their first-order sidebands) before
 /// [`Scenario::output_rate_warning`] warns: three (docs/model.md section 11.5).
-pub const KEPT_MESH_HARMONICS: f64 = 3.0;
+pub(crate) const KEPT_MESH_HARMONICS: f64 = 3.0;
 
 /// Largest target acceleration of a speed profile \[m/s^2\]: 0.6 m/s^2 of the 90 t reference
 /// locomotive is about 55 kN of tractive effort on top of the 69 kN train pull at 100 km/h; much
 /// more reverses the mesh torque within a period.
-pub const MAX_PROFILE_ACCELERATION_M_S2: f64 = 0.6;
+pub(crate) const MAX_PROFILE_ACCELERATION_M_S2: f64 = 0.6;
 
 /// The whole scenario.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -102,7 +102,7 @@ impl Default for Scenario {
 }
 
 /// Reference drives, motors inboard (pinion toward the bogie centre).
-pub fn default_drives() -> Vec<DriveParams> {
+pub(crate) fn default_drives() -> Vec<DriveParams> {
     [180.0, 0.0, 180.0, 0.0]
         .iter()
         .map(|&deg| DriveParams {
@@ -155,25 +155,25 @@ impl Scenario {
     }
 
     /// Target speed (m/s).
-    pub fn speed_m_s(&self) -> f64 {
+    pub(crate) fn speed_m_s(&self) -> f64 {
         self.speed_kmh / 3.6
     }
 
     /// Target speed at time `t` (m/s) along the speed profile.
-    pub fn target_speed_m_s(&self, t: f64) -> f64 {
+    pub(crate) fn target_speed_m_s(&self, t: f64) -> f64 {
         self.speed_profile
             .speed_m_s(self.speed_m_s(), self.duration_s, t)
     }
 
     /// Distance run in `duration_s` at the target speed (m); `speed x duration` at constant speed.
-    pub fn distance_m(&self) -> f64 {
+    pub(crate) fn distance_m(&self) -> f64 {
         self.speed_profile
             .distance_m(self.speed_m_s(), self.duration_s)
     }
 
     /// Highest target speed over the run (m/s): `speed_kmh`, or the top of the speed profile
     /// (sampled at 1000 points).
-    pub fn top_speed_m_s(&self) -> f64 {
+    pub(crate) fn top_speed_m_s(&self) -> f64 {
         (0..=1000)
             .map(|i| self.target_speed_m_s(self.duration_s * f64::from(i) / 1000.0))
             .fold(self.speed_m_s(), f64::max)
@@ -182,7 +182,7 @@ impl Scenario {
     /// Mesh frequency at `speed_m_s` (Hz): `f_m = z_gear v / (2 pi R)`, the axle gear's teeth
     /// passing per second (docs/model.md section 4; 849 Hz at 100 km/h with 120 teeth and
     /// R = 0.625 m).
-    pub fn mesh_frequency_hz(&self, speed_m_s: f64) -> f64 {
+    pub(crate) fn mesh_frequency_hz(&self, speed_m_s: f64) -> f64 {
         f64::from(self.gear.gear_teeth) * speed_m_s
             / (2.0 * std::f64::consts::PI * self.vehicle.wheel_radius_m)
     }
@@ -218,10 +218,10 @@ impl Scenario {
 }
 
 /// Range of the integration step (s): [`STEP_MIN_S`, `STEP_MAX_S`].
-pub const STEP_MIN_S: f64 = 1e-7;
+pub(crate) const STEP_MIN_S: f64 = 1e-7;
 /// Upper end of the integration step range (s); the step check against the model's highest
 /// frequency ([`crate::integrate::check_step`]) is usually the tighter limit.
-pub const STEP_MAX_S: f64 = 1e-3;
+pub(crate) const STEP_MAX_S: f64 = 1e-3;
 
 /// Checks the target speed (km/h, within [1, 400]) and returns it in m/s.
 fn check_speed_kmh(speed_kmh: f64) -> Result<f64, InputError> {
@@ -241,7 +241,11 @@ impl RunSettings {
     /// Checks the simulated time (s, positive), the integration step (s, within
     /// [[`STEP_MIN_S`], [`STEP_MAX_S`]]) and the output rate (Hz, positive and at most one
     /// sample per step); the error names the [`Scenario`] field.
-    pub fn new(duration_s: f64, step_s: f64, sample_rate_hz: f64) -> Result<Self, InputError> {
+    pub(crate) fn new(
+        duration_s: f64,
+        step_s: f64,
+        sample_rate_hz: f64,
+    ) -> Result<Self, InputError> {
         InputError::check_positive("duration_s", duration_s)?;
         InputError::check_range("step_s", step_s, STEP_MIN_S, STEP_MAX_S)?;
         InputError::check_positive("sample_rate_hz", sample_rate_hz)?;
@@ -276,7 +280,7 @@ impl RunSettings {
     }
 
     /// Integration steps per output sample, `M = 1 / (sample_rate_hz step_s)` (whole).
-    pub fn decimation_factor(&self) -> usize {
+    pub(crate) fn decimation_factor(&self) -> usize {
         (1.0 / (self.sample_rate_hz * self.step_s)).round() as usize
     }
 }
@@ -337,7 +341,7 @@ impl Model {
     /// Checks the model fields of `s` (its `duration_s`, `step_s` and `sample_rate_hz` are not
     /// read): the speed, every sub-table, exactly four drives, the contact's wheel radius against
     /// the vehicle's, then the gear pair with its crack and the table ([`CrackedPair::new`]).
-    pub fn new(s: &Scenario) -> Result<Self, InputError> {
+    pub(crate) fn new(s: &Scenario) -> Result<Self, InputError> {
         Self::checked(s, check_speed_kmh(s.speed_kmh)?)
     }
 
@@ -381,7 +385,7 @@ impl Model {
     }
 
     /// Target (and initial) speed (m/s).
-    pub fn speed_m_s(&self) -> f64 {
+    pub(crate) fn speed_m_s(&self) -> f64 {
         self.speed_m_s
     }
 
@@ -406,12 +410,12 @@ impl Model {
     }
 
     /// Rail irregularity.
-    pub fn irregularity(&self) -> &IrregularityParams {
+    pub(crate) fn irregularity(&self) -> &IrregularityParams {
         &self.irregularity
     }
 
     /// The four drive units, leading first.
-    pub fn drives(&self) -> &[DriveParams; AXLES] {
+    pub(crate) fn drives(&self) -> &[DriveParams; AXLES] {
         &self.drives
     }
 
@@ -421,17 +425,17 @@ impl Model {
     }
 
     /// The gear pair's geometry (built once).
-    pub fn geometry(&self) -> &PairGeometry {
+    pub(crate) fn geometry(&self) -> &PairGeometry {
         self.pair.geometry()
     }
 
     /// Rearmost to leading wheelset (m), from the vehicle parameters.
-    pub fn wheel_span_m(&self) -> f64 {
+    pub(crate) fn wheel_span_m(&self) -> f64 {
         self.vehicle.wheel_span_m()
     }
 
     /// The motors laid out along the drives' lines of centres at the gear centre distance.
-    pub fn motor_layout(&self) -> MotorLayout {
+    pub(crate) fn motor_layout(&self) -> MotorLayout {
         MotorLayout {
             line_of_centres_rad: std::array::from_fn(|k| {
                 self.drives[k].line_of_centres_deg.to_radians()

@@ -78,7 +78,7 @@ pub struct RunResult {
 /// The Zhai track of a scenario ([`ZhaiTrack::for_run`]): by default a window that travels with
 /// the vehicle (`[track] model = "window"`), or (`model = "full"`) a full track long enough for
 /// the vehicle to run `speed x duration` with the end margins.
-pub fn scenario_track(s: &ValidatedScenario) -> Result<ZhaiTrack, InputError> {
+pub(crate) fn scenario_track(s: &ValidatedScenario) -> Result<ZhaiTrack, InputError> {
     let model = s.model();
     ZhaiTrack::for_run(model.track().clone(), model.wheel_span_m(), s.distance_m()).map_err(|e| {
         if e.field == "track length [m]" {
@@ -113,7 +113,7 @@ fn full_track_length_m(model: &Model, distance_m: f64) -> f64 {
 /// LocomotiveTrack FMU, which does not know the run's length) or track model; a longer `simulate`
 /// run gets a profile covering its whole length ([`irregularity_length_m`]), while the FMU's
 /// repeats (periodic and continuous across the period).
-pub const IRREGULARITY_LENGTH_M: f64 = 1500.0;
+pub(crate) const IRREGULARITY_LENGTH_M: f64 = 1500.0;
 
 /// Length of line the irregularity of `model` covers for a run of `distance_m` (m): the full
 /// track of the run ([`run_track_length_m`]), at least [`IRREGULARITY_LENGTH_M`].
@@ -123,7 +123,7 @@ pub fn irregularity_length_m(model: &Model, distance_m: f64) -> f64 {
 
 /// The four drive units of a model (drive 1 carries the crack, 2 to 4 are healthy): the
 /// healthy and the cracked TVMS tables are built once, from the model's one geometry.
-pub fn build_drive_units(model: &Model) -> Result<[DriveUnit<TvmsTable>; AXLES], SimError> {
+pub(crate) fn build_drive_units(model: &Model) -> Result<[DriveUnit<TvmsTable>; AXLES], SimError> {
     let geometry = model.geometry();
     let (healthy, cracked) = model.pair().healthy_and_cracked();
     let (rb1, rb2) = (geometry.pinion.base_radius_m, geometry.gear.base_radius_m);
@@ -137,7 +137,7 @@ pub fn build_drive_units(model: &Model) -> Result<[DriveUnit<TvmsTable>; AXLES],
 }
 
 /// The vehicle of a model (its motors laid out along the drives' lines of centres).
-pub fn build_vehicle(model: &Model) -> Result<Vehicle, SimError> {
+pub(crate) fn build_vehicle(model: &Model) -> Result<Vehicle, SimError> {
     Ok(Vehicle::new(model.vehicle().clone(), model.motor_layout())?)
 }
 
@@ -147,7 +147,7 @@ pub fn build_vehicle(model: &Model) -> Result<Vehicle, SimError> {
 /// not fit on the track (the run covers `distance_m`, `speed x duration` at constant speed, more
 /// or less along a speed profile); `duration_s = distance_m = 0` asks only that the locomotive
 /// fits.
-pub fn build_core<T: TrackModel>(
+pub(crate) fn build_core<T: TrackModel>(
     model: &Model,
     track: T,
     rear_wheel_start_m: f64,
@@ -189,7 +189,7 @@ pub fn build_locomotive(
 }
 
 /// [`build_locomotive`] of a validated scenario.
-pub fn build_validated(
+pub(crate) fn build_validated(
     s: &ValidatedScenario,
 ) -> Result<(MonolithicLocomotive<ZhaiTrack, TvmsTable>, f64), SimError> {
     let track = scenario_track(s)?;
@@ -248,7 +248,7 @@ fn assemble<T: TrackModel>(
 ///   eigenvalues are those of the 4x4 matrix `sqrt(k_i k_j) (delta_ij / m_w + s G_ij)`, `G` the
 ///   rail-shape Gram matrix at the wheels ([`TrackModel::rail_shape_gram`]): the Hertz spring
 ///   against the rail's modal mass.
-pub fn highest_circular_frequency<T: TrackModel, K: MeshStiffness>(
+pub(crate) fn highest_circular_frequency<T: TrackModel, K: MeshStiffness>(
     loco: &MonolithicLocomotive<T, K>,
     wheel_loads_n: &[f64; AXLES],
     mesh_stiffness_max_n_m: f64,
@@ -345,7 +345,7 @@ fn step_error(e: StepError<SimError>) -> SimError {
 /// at the rotor speed the wheelset spins give through the gear ratio (the mean over the four,
 /// kinematically; the same in the monolithic run and in the LocomotiveTrack FMU, which does not
 /// see the rotors).
-pub fn traction_command(
+pub(crate) fn traction_command(
     controller: &mut SpeedController,
     characteristic: &TractionCharacteristic,
     gear_ratio: f64,
@@ -418,7 +418,7 @@ pub fn run_scenario_into(
 /// The time loop over a built model, recording in memory. `perturb(t, u)` may change the
 /// displacements after every step and return `true` if it did (tests use it to force a failure);
 /// pass `|_, _| false` otherwise.
-pub fn run_locomotive<T: TrackModel, K: MeshStiffness>(
+pub(crate) fn run_locomotive<T: TrackModel, K: MeshStiffness>(
     s: &Scenario,
     loco: &mut MonolithicLocomotive<T, K>,
     start_position_m: f64,

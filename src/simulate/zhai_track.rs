@@ -30,7 +30,7 @@ pub struct ZhaiTrack {
 
 impl ZhaiTrack {
     /// Wraps a full track (positions on the line are the track's own coordinate).
-    pub fn new(track: Track) -> Self {
+    pub(crate) fn new(track: Track) -> Self {
         let points = track.rail_points(AXLES);
         let start_position_m = track.start_position_m();
         Self {
@@ -91,17 +91,17 @@ impl ZhaiTrack {
     }
 
     /// The window's frame, if this is a moving window.
-    pub fn window_frame(&self) -> Option<&TrackWindow> {
+    pub(crate) fn window_frame(&self) -> Option<&TrackWindow> {
         self.window.as_ref()
     }
 
     /// Whole spans the window advanced (0 for a full track).
-    pub fn window_shifts(&self) -> u64 {
+    pub(crate) fn window_shifts(&self) -> u64 {
         self.window.as_ref().map_or(0, TrackWindow::shifts)
     }
 
     /// Restore the spans advanced (a saved state); no effect on a full track.
-    pub fn set_window_shifts(&mut self, shifts: u64) {
+    pub(crate) fn set_window_shifts(&mut self, shifts: u64) {
         if let Some(w) = &mut self.window {
             w.set_shifts(shifts);
         }

@@ -25,7 +25,7 @@ pub struct StudyCase {
 impl StudyCase {
     /// The crack size the study varies \[%\]: depth percent of the limit (D) or length percent of
     /// the face width (W).
-    pub fn size_pct(&self, growth: CrackGrowth) -> f64 {
+    pub(crate) fn size_pct(&self, growth: CrackGrowth) -> f64 {
         match growth {
             CrackGrowth::Depth => self.depth_pct,
             CrackGrowth::Width => self.length_pct,
@@ -33,7 +33,7 @@ impl StudyCase {
     }
 
     /// Whether the pinion is healthy in this case.
-    pub fn is_healthy(&self) -> bool {
+    pub(crate) fn is_healthy(&self) -> bool {
         self.depth_mm == 0.0
     }
 }

@@ -16,16 +16,16 @@ use crate::simulate::Scenario;
 
 /// Default largest depth of scenario D \[% of the depth limit h_c / sin(nu)\] (docs/model.md section 12: "q
 /// from 0 to about 80 % of its limit").
-pub const DEFAULT_MAX_CRACK_PCT: f64 = 80.0;
+pub(crate) const DEFAULT_MAX_CRACK_PCT: f64 = 80.0;
 /// Most cases of one study (each is a whole simulation).
-pub const MAX_CASES: usize = 100;
+pub(crate) const MAX_CASES: usize = 100;
 /// Most worker threads of one study (the CLI caps `--jobs` at the available cores).
-pub const MAX_JOBS: usize = 256;
+pub(crate) const MAX_JOBS: usize = 256;
 
 /// Default fixed depth of scenario W \[% of the depth limit\]: half way to the limit, deep enough
 /// for a clear stiffness loss when the crack runs through the face, and well inside the model's
 /// range.
-pub const DEFAULT_WIDTH_DEPTH_PCT: f64 = 50.0;
+pub(crate) const DEFAULT_WIDTH_DEPTH_PCT: f64 = 50.0;
 
 /// Default initial transient skipped before the analysis \[s\]: 0.25 s is nine pinion revolutions
 /// at 100 km/h and two periods of the slowest wheelset-on-track (P2, about 40 Hz) motion excited
@@ -34,11 +34,11 @@ pub const DEFAULT_TRANSIENT_S: f64 = 0.25;
 
 /// Default output rate of the study runs \[Hz\]: 10 kHz keeps the first three mesh harmonics (849,
 /// 1698, 2547 Hz at 100 km/h) below Nyquist, so the regular signal removes them.
-pub const DEFAULT_SAMPLE_RATE_HZ: f64 = 10_000.0;
+pub(crate) const DEFAULT_SAMPLE_RATE_HZ: f64 = 10_000.0;
 
 /// Default channels: axle box (wheelset) and motor accelerations of the cracked drive 1,
 /// vertical and longitudinal.
-pub const DEFAULT_CHANNELS: [&str; 4] = [
+pub(crate) const DEFAULT_CHANNELS: [&str; 4] = [
     "wheelset[1].acc_z",
     "motor[1].acc_z",
     "wheelset[1].acc_x",
@@ -165,7 +165,7 @@ impl Default for StudyConfig {
 impl StudyConfig {
     /// Checks the study settings (the base scenario is checked when each case is built); the error
     /// names the field, the value and the limit.
-    pub fn validate(&self) -> Result<(), InputError> {
+    pub(crate) fn validate(&self) -> Result<(), InputError> {
         if !(2..=MAX_CASES).contains(&self.cases) {
             return Err(InputError::new(
                 "cases",

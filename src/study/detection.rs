@@ -28,10 +28,10 @@ use serde::{Deserialize, Serialize};
 use crate::InputError;
 
 /// Default false-alarm probability of the threshold.
-pub const DEFAULT_FALSE_ALARM_PROBABILITY: f64 = 0.01;
+pub(crate) const DEFAULT_FALSE_ALARM_PROBABILITY: f64 = 0.01;
 
 /// Detection probability that makes a crack "detectable".
-pub const DETECTABLE_PD: f64 = 0.9;
+pub(crate) const DETECTABLE_PD: f64 = 0.9;
 
 /// Replica settings of a study (the `[detection]` table).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -55,7 +55,7 @@ impl Default for DetectionConfig {
 
 impl DetectionConfig {
     /// Checks the fields.
-    pub fn validate(&self) -> Result<(), InputError> {
+    pub(crate) fn validate(&self) -> Result<(), InputError> {
         if !(1..=1000).contains(&self.replicas) {
             return Err(InputError::new(
                 "detection.replicas",
@@ -76,7 +76,7 @@ impl DetectionConfig {
 }
 
 /// Mean and sample standard deviation (`n - 1` denominator; 0 for one value).
-pub fn mean_sd(x: &[f64]) -> (f64, f64) {
+pub(crate) fn mean_sd(x: &[f64]) -> (f64, f64) {
     let n = x.len() as f64;
     let m = x.iter().sum::<f64>() / n;
     if x.len() < 2 {
@@ -89,7 +89,7 @@ pub fn mean_sd(x: &[f64]) -> (f64, f64) {
 /// Standard normal distribution function `Phi(x) = erfc(-x / sqrt 2) / 2`, with the complementary
 /// error function of Numerical Recipes' Chebyshev fit (fractional error < 1.2e-7 everywhere;
 /// Press et al., "Numerical Recipes", 2nd ed., section 6.2).
-pub fn normal_cdf(x: f64) -> f64 {
+pub(crate) fn normal_cdf(x: f64) -> f64 {
     0.5 * erfc(-x / std::f64::consts::SQRT_2)
 }
 
@@ -110,7 +110,7 @@ fn erfc(x: f64) -> f64 {
 
 /// Student's t distribution function with `nu >= 1` degrees of freedom, by the closed finite
 /// series of Abramowitz & Stegun 26.7.3 / 26.7.4 in `theta = atan(t / sqrt(nu))`.
-pub fn student_t_cdf(t: f64, nu: usize) -> f64 {
+pub(crate) fn student_t_cdf(t: f64, nu: usize) -> f64 {
     let theta = (t.abs() / (nu as f64).sqrt()).atan();
     let (s, c) = theta.sin_cos();
     let a = if nu % 2 == 1 {
@@ -159,12 +159,12 @@ fn quantile(cdf: impl Fn(f64) -> f64, p: f64) -> f64 {
 }
 
 /// Standard normal quantile.
-pub fn normal_quantile(p: f64) -> f64 {
+pub(crate) fn normal_quantile(p: f64) -> f64 {
     quantile(normal_cdf, p)
 }
 
 /// Student t quantile with `nu` degrees of freedom.
-pub fn student_t_quantile(p: f64, nu: usize) -> f64 {
+pub(crate) fn student_t_quantile(p: f64, nu: usize) -> f64 {
     quantile(|t| student_t_cdf(t, nu), p)
 }
 
@@ -184,7 +184,7 @@ pub struct Threshold {
 }
 
 /// The prediction-bound threshold of the module docs.
-pub fn threshold(healthy: &[f64], direction: f64, pfa: f64) -> Threshold {
+pub(crate) fn threshold(healthy: &[f64], direction: f64, pfa: f64) -> Threshold {
     let (m, s) = mean_sd(healthy);
     let n = healthy.len();
     let (value, standard_error) = if n < 2 {
@@ -208,7 +208,7 @@ pub fn threshold(healthy: &[f64], direction: f64, pfa: f64) -> Threshold {
 
 /// Gaussian-fit detection probability `Phi(d (m_c - thr) / s_c)` of the values `x` (a step at
 /// the threshold when they do not scatter).
-pub fn detection_probability(x: &[f64], thr: &Threshold) -> f64 {
+pub(crate) fn detection_probability(x: &[f64], thr: &Threshold) -> f64 {
     let (m, s) = mean_sd(x);
     let margin = thr.direction * (m - thr.value);
     if thr.value.is_nan() || m.is_nan() {
@@ -223,7 +223,7 @@ pub fn detection_probability(x: &[f64], thr: &Threshold) -> f64 {
 }
 
 /// Share of the values beyond the threshold in the alarm direction.
-pub fn empirical_detection(x: &[f64], thr: &Threshold) -> f64 {
+pub(crate) fn empirical_detection(x: &[f64], thr: &Threshold) -> f64 {
     x.iter()
         .filter(|&&v| thr.direction * (v - thr.value) > 0.0)
         .count() as f64
@@ -231,7 +231,7 @@ pub fn empirical_detection(x: &[f64], thr: &Threshold) -> f64 {
 }
 
 /// Mann-Whitney AUC `P(d X > d H) + P(X = H) / 2` over all pairs.
-pub fn auc(healthy: &[f64], cracked: &[f64], direction: f64) -> f64 {
+pub(crate) fn auc(healthy: &[f64], cracked: &[f64], direction: f64) -> f64 {
     let mut wins = 0.0;
     for &h in healthy {
         for &c in cracked {
@@ -249,7 +249,7 @@ pub fn auc(healthy: &[f64], cracked: &[f64], direction: f64) -> f64 {
 }
 
 /// Empirical ROC curve `(Pfa, Pd)` from (0, 0) to (1, 1), one point per distinct threshold.
-pub fn roc_curve(healthy: &[f64], cracked: &[f64], direction: f64) -> Vec<(f64, f64)> {
+pub(crate) fn roc_curve(healthy: &[f64], cracked: &[f64], direction: f64) -> Vec<(f64, f64)> {
     let mut all: Vec<f64> = healthy
         .iter()
         .chain(cracked)
@@ -294,7 +294,7 @@ pub struct IndicatorDetection {
 }
 
 /// The statistics of one indicator from `values[case][replica]` (case 0 healthy).
-pub fn indicator_detection(
+pub(crate) fn indicator_detection(
     channel: &str,
     indicator: &'static str,
     values: &[Vec<f64>],

@@ -17,10 +17,10 @@ use crate::signal::{analyze_angle, analyze_asa, asa_from_pulse_train};
 use crate::simulate::Channels;
 
 /// Noise stream of the tachometer jitter.
-pub const TACHOMETER_STREAM: u64 = 1 << 32;
+pub(crate) const TACHOMETER_STREAM: u64 = 1 << 32;
 
 /// ASA and indicators of every study channel as the chain measures them, after the transient.
-pub fn analyse_measured(
+pub(crate) fn analyse_measured(
     cfg: &StudyConfig,
     case: usize,
     run: &Channels,

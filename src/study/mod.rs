@@ -110,12 +110,12 @@ impl From<SimError> for StudyError {
 
 impl StudyError {
     /// An input error of case `case`.
-    pub fn case(case: usize, source: InputError) -> Self {
+    pub(crate) fn case(case: usize, source: InputError) -> Self {
         Self::CaseInput { case, source }
     }
 
     /// The same error attributed to case `case` (a solver does not know its case number).
-    pub fn in_case(self, case: usize) -> Self {
+    pub(crate) fn in_case(self, case: usize) -> Self {
         match self {
             Self::Sim { source, .. } => Self::Sim { case, source },
             Self::CaseInput { source, .. } => Self::CaseInput { case, source },

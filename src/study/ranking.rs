@@ -20,7 +20,7 @@ use super::config::CrackGrowth;
 
 /// Smallest `|rho|` of a monotone trend: 0.8 admits one swapped neighbour pair among 6 or more
 /// cases and demands a perfect order for 3 to 5 cases.
-pub const MONOTONE_RHO: f64 = 0.8;
+pub(crate) const MONOTONE_RHO: f64 = 0.8;
 
 /// One indicator of one channel across the cases.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -47,7 +47,7 @@ pub struct IndicatorTrend {
 
 /// The trends of every indicator of every channel, channels in study order, each channel's
 /// indicators ranked (see the module docs). `results` are the cases in index order.
-pub fn rank(results: &[CaseResult], growth: CrackGrowth) -> Vec<IndicatorTrend> {
+pub(crate) fn rank(results: &[CaseResult], growth: CrackGrowth) -> Vec<IndicatorTrend> {
     let Some(first) = results.first() else {
         return Vec::new();
     };
@@ -112,7 +112,7 @@ fn trend(
 
 /// The most sensitive indicator of `channel`: the first row of its ranking, if any row has a
 /// finite sensitivity.
-pub fn most_sensitive<'a>(
+pub(crate) fn most_sensitive<'a>(
     trends: &'a [IndicatorTrend],
     channel: &str,
 ) -> Option<&'a IndicatorTrend> {
@@ -130,7 +130,7 @@ pub fn most_sensitive<'a>(
 /// `2 (1 - Phi(rho_min sqrt(n - 1)))`. At 3 cases a perfect order (`rho = 1`) comes by chance
 /// with probability 1/3 and `|rho| >= 0.8` is the same event; at 5 cases `rho = 1` has
 /// `p = 2/120 = 0.017`, `|rho| >= 0.8` has `p = 16/120 = 0.13`.
-pub fn chance_probability(n: usize, rho_min: f64) -> f64 {
+pub(crate) fn chance_probability(n: usize, rho_min: f64) -> f64 {
     if n < 2 || rho_min <= 0.0 {
         return 1.0;
     }
@@ -162,7 +162,7 @@ pub fn chance_probability(n: usize, rho_min: f64) -> f64 {
 
 /// Spearman's rank correlation: Pearson's correlation of the (mean-tied) ranks. NaN when either
 /// side is constant or any value is NaN.
-pub fn spearman(x: &[f64], y: &[f64]) -> f64 {
+pub(crate) fn spearman(x: &[f64], y: &[f64]) -> f64 {
     if x.len() != y.len() || x.len() < 2 || x.iter().chain(y).any(|v| v.is_nan()) {
         return f64::NAN;
     }

@@ -182,7 +182,7 @@ pub fn collect_replicated(
 }
 
 /// The statistics of every channel and indicator over the replicas.
-pub fn detection_of(studies: &[StudyResult], pfa: f64) -> Vec<IndicatorDetection> {
+pub(crate) fn detection_of(studies: &[StudyResult], pfa: f64) -> Vec<IndicatorDetection> {
     let first = &studies[0];
     let Some(case0) = first.results.first() else {
         return Vec::new();

@@ -45,7 +45,7 @@ impl std::fmt::Display for Solver {
 /// The columns (indices into [`channel_specs`], in that order) that `names` select: channel
 /// names, their aliases or globs ([`select_channels`]). A name that selects nothing adds nothing
 /// (the analysis then says which channel is missing, as it would of a full run).
-pub fn kept_columns(names: &[String]) -> Vec<usize> {
+pub(crate) fn kept_columns(names: &[String]) -> Vec<usize> {
     let all: Vec<String> = channel_specs().into_iter().map(|(n, _)| n).collect();
     let mut keep = vec![false; all.len()];
     for name in names {
@@ -84,7 +84,7 @@ pub trait CaseSolver: Sync {
 
 /// The monolithic model of [`crate::simulate`].
 #[derive(Debug, Clone, Copy, Default)]
-pub struct StandaloneSolver;
+pub(crate) struct StandaloneSolver;
 
 impl CaseSolver for StandaloneSolver {
     fn run(
@@ -103,11 +103,11 @@ impl CaseSolver for StandaloneSolver {
 }
 
 /// The system package the co-simulation solver runs (written by `tools/build-fmus`).
-pub const COSIM_SSP: &str = "systems/locomotive.ssp";
+pub(crate) const COSIM_SSP: &str = "systems/locomotive.ssp";
 
 /// The co-simulation of [`crate::cosim`] on the system package at `ssp`.
 #[derive(Debug, Clone)]
-pub struct CosimSolver {
+pub(crate) struct CosimSolver {
     /// The system package.
     pub ssp: std::path::PathBuf,
 }
@@ -160,7 +160,7 @@ impl CaseSolver for CosimSolver {
 
 impl super::StudyConfig {
     /// The runner of the configured solver; the co-simulation runs `system`, else [`COSIM_SSP`].
-    pub fn runner(&self) -> Result<Box<dyn CaseSolver>, StudyError> {
+    pub(crate) fn runner(&self) -> Result<Box<dyn CaseSolver>, StudyError> {
         match &self.system {
             Some(ssp) => self.solver.runner_at(ssp),
             None => self.solver.runner(),
@@ -175,7 +175,10 @@ impl Solver {
     }
 
     /// The runner of this solver, the co-simulation on the package `ssp`, which must exist.
-    pub fn runner_at(self, ssp: &std::path::Path) -> Result<Box<dyn CaseSolver>, StudyError> {
+    pub(crate) fn runner_at(
+        self,
+        ssp: &std::path::Path,
+    ) -> Result<Box<dyn CaseSolver>, StudyError> {
         match self {
             Self::Standalone => Ok(Box::new(StandaloneSolver)),
             Self::Cosim if !ssp.is_file() => Err(StudyError::SolverUnavailable(format!(

@@ -31,7 +31,7 @@ pub struct StudyResult {
 
 impl StudyResult {
     /// The trends of one channel, ranked.
-    pub fn channel_trends<'a>(
+    pub(crate) fn channel_trends<'a>(
         &'a self,
         channel: &'a str,
     ) -> impl Iterator<Item = &'a IndicatorTrend> + 'a {

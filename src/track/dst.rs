@@ -54,7 +54,7 @@ const ZERO: Complex64 = Complex64::new(0.0, 0.0);
 
 impl Dst1 {
     /// Plan a DST-I of size `n_out` (`N`).
-    pub fn new(n_out: usize) -> Self {
+    pub(crate) fn new(n_out: usize) -> Self {
         let n = n_out + 1;
         let even = n % 2 == 0;
         let fft_len = if even { n / 2 } else { 2 * n };
@@ -117,7 +117,7 @@ impl Dst1 {
     }
 
     /// One transform: `out[k-1] = sum_j x[j-1] sin(pi j k / (N+1))` (zero-padded / truncated).
-    pub fn transform(&mut self, x: &[f64], out: &mut [f64]) {
+    pub(crate) fn transform(&mut self, x: &[f64], out: &mut [f64]) {
         debug_assert!(x.len() <= self.n_out && out.len() <= self.n_out);
         if self.sines.is_empty() {
             self.load_odd_extension(x, &[]);

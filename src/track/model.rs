@@ -160,7 +160,7 @@ impl Track {
     }
 
     /// The parameters the track was built with.
-    pub fn params(&self) -> &TrackParams {
+    pub(crate) fn params(&self) -> &TrackParams {
         &self.params
     }
     /// Rail (model) length `l` \[m\].
@@ -198,7 +198,7 @@ impl Track {
 
     /// Name of track DOF `index` for messages: `track.rail_mode[k]`, `track.sleeper[i]`,
     /// `track.ballast[i]` (1-based like the equations).
-    pub fn dof_name(&self, index: usize) -> String {
+    pub(crate) fn dof_name(&self, index: usize) -> String {
         let (nm, ns) = (self.n_modes, self.n_sleepers);
         match index {
             i if i < nm => format!("track.rail_mode[{}]", i + 1),

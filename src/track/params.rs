@@ -99,7 +99,7 @@ impl Default for TrackParams {
 impl TrackParams {
     /// Check every field: masses, stiffnesses of the load path and geometry > 0, dampings and the
     /// ballast shear coupling >= 0, `mode_ratio` in (0, 1]. Field names are prefixed `track.`.
-    pub fn validate(&self) -> Result<(), InputError> {
+    pub(crate) fn validate(&self) -> Result<(), InputError> {
         let positive = [
             ("track.rail_youngs_modulus_pa", self.rail_youngs_modulus_pa),
             ("track.rail_second_moment_m4", self.rail_second_moment_m4),
@@ -152,7 +152,7 @@ impl TrackParams {
     }
 
     /// Bending stiffness of the rail EI \[N m^2\].
-    pub fn bending_stiffness_n_m2(&self) -> f64 {
+    pub(crate) fn bending_stiffness_n_m2(&self) -> f64 {
         self.rail_youngs_modulus_pa * self.rail_second_moment_m4
     }
 
@@ -171,7 +171,7 @@ const DECAY_SCAN_POINTS: usize = 2000;
 impl TrackParams {
     /// Pinned-pinned frequency of the rail between two sleepers \[Hz\]:
     /// `(pi / l_s)^2 sqrt(EI / m_r) / (2 pi)`, the top of the modal band with `mode_ratio = 1`.
-    pub fn pinned_pinned_frequency_hz(&self) -> f64 {
+    pub(crate) fn pinned_pinned_frequency_hz(&self) -> f64 {
         let ei_over_m = self.bending_stiffness_n_m2() / self.rail_mass_per_length_kg_m;
         (std::f64::consts::PI / self.sleeper_spacing_m).powi(2) * ei_over_m.sqrt()
             / std::f64::consts::TAU
@@ -181,7 +181,7 @@ impl TrackParams {
     /// \[N/m\], complex: the pad `k_p + i omega c_p` in series with the sleeper mass on the ballast
     /// spring `k_b + i omega c_b`, in series with the ballast block mass on the subgrade
     /// `k_f + i omega c_f` (the chain of Zhai's support, without the shear coupling).
-    pub fn support_dynamic_stiffness(&self, omega: f64) -> Complex64 {
+    pub(crate) fn support_dynamic_stiffness(&self, omega: f64) -> Complex64 {
         let c = |k: f64, d: f64| Complex64::new(k, omega * d);
         let w2 = omega * omega;
         let subgrade =
@@ -206,7 +206,7 @@ impl TrackParams {
     /// least, about 0.28 /m for the reference track (a 3.6 m decay length). The smeared supports
     /// miss the pass band of the discrete supports at the pinned-pinned frequency (1.44 kHz),
     /// where the pads barely move: that part is checked by the window-against-full-track test.
-    pub fn least_rail_decay(&self) -> (f64, f64) {
+    pub(crate) fn least_rail_decay(&self) -> (f64, f64) {
         let ei = self.bending_stiffness_n_m2();
         let f_top = self.pinned_pinned_frequency_hz();
         let mut best = (f64::INFINITY, 0.0);
@@ -232,7 +232,7 @@ impl TrackParams {
     /// round trip `2 d`. The same holds for the wake the window drops behind the vehicle. For the
     /// reference track and `A = 1e-3`, `d = 6.91 / 0.563 = 12.3 m` (14 times the static decay
     /// length 1/beta, where the static deflection has fallen to `e^{-14}`).
-    pub fn window_margin_m(&self) -> f64 {
+    pub(crate) fn window_margin_m(&self) -> f64 {
         let (gamma, _) = self.least_rail_decay();
         (1.0 / self.window_attenuation).ln() / (2.0 * gamma)
     }

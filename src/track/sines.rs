@@ -67,7 +67,7 @@ pub fn sine_series(theta: f64, coef: &[f64]) -> f64 {
 }
 
 /// Two series with the same sines: `(sum a_k sin(k theta), sum b_k sin(k theta))`.
-pub fn sine_series_pair(theta: f64, a: &[f64], b: &[f64]) -> (f64, f64) {
+pub(crate) fn sine_series_pair(theta: f64, a: &[f64], b: &[f64]) -> (f64, f64) {
     let n = a.len().min(b.len());
     let (a, b) = (&a[..n], &b[..n]);
     let mut p = Phasors::new(theta);
@@ -89,7 +89,7 @@ pub fn sine_series_pair(theta: f64, a: &[f64], b: &[f64]) -> (f64, f64) {
 }
 
 /// `out[k-1] = weight sin(k theta)` for `k = 1..out.len()` (a sampled mode-shape vector).
-pub fn fill_sines(theta: f64, weight: f64, out: &mut [f64]) {
+pub(crate) fn fill_sines(theta: f64, weight: f64, out: &mut [f64]) {
     let mut p = Phasors::new(theta);
     let mut blocks = out.chunks_exact_mut(LANES);
     for block in &mut blocks {
@@ -104,7 +104,7 @@ pub fn fill_sines(theta: f64, weight: f64, out: &mut [f64]) {
 }
 
 /// `out[k-1] += weight sin(k theta)` for `k = 1..out.len()` (projection of a point force).
-pub fn add_sines(theta: f64, weight: f64, out: &mut [f64]) {
+pub(crate) fn add_sines(theta: f64, weight: f64, out: &mut [f64]) {
     let mut p = Phasors::new(theta);
     let mut blocks = out.chunks_exact_mut(LANES);
     for block in &mut blocks {
@@ -119,7 +119,7 @@ pub fn add_sines(theta: f64, weight: f64, out: &mut [f64]) {
 }
 
 /// `sum_k a_k b_k` with `LANES` partial sums (vectorises).
-pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
     let mut acc = [0.0; LANES];
     let (ca, cb) = (a.chunks_exact(LANES), b.chunks_exact(LANES));
     let tail: f64 = ca

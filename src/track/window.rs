@@ -69,7 +69,7 @@ impl TrackWindow {
     /// kept between `r` and `r + l_s` in local coordinates, `r = (l - span - l_s) / 2`, so both
     /// margins are at least `r`; the origin is the whole span that puts the start in that range.
     /// Fails if the window is too short for the span.
-    pub fn new(
+    pub(crate) fn new(
         track: &Track,
         wheel_span_m: f64,
         rear_wheel_start_m: f64,
@@ -100,13 +100,13 @@ impl TrackWindow {
     }
 
     /// Absolute position of the window's local `x = 0` \[m\] (a whole number of sleeper spans).
-    pub fn origin_m(&self) -> f64 {
+    pub(crate) fn origin_m(&self) -> f64 {
         self.origin0_m + self.shifts as f64 * self.spacing_m
     }
 
     /// Local position in the window of the absolute position `x_m` \[m\].
     #[inline]
-    pub fn to_local(&self, x_m: f64) -> f64 {
+    pub(crate) fn to_local(&self, x_m: f64) -> f64 {
         x_m - self.origin_m()
     }
 
@@ -116,19 +116,19 @@ impl TrackWindow {
     }
 
     /// Whole spans advanced since the start.
-    pub fn shifts(&self) -> u64 {
+    pub(crate) fn shifts(&self) -> u64 {
         self.shifts
     }
 
     /// Set the spans advanced (restoring a saved state).
-    pub fn set_shifts(&mut self, shifts: u64) {
+    pub(crate) fn set_shifts(&mut self, shifts: u64) {
         self.shifts = shifts;
     }
 
     /// Whole spans the window must advance to keep the rearmost wheelset, at the absolute
     /// position `rear_wheel_m`, below `margin + l_s` in local coordinates (0 almost always).
     #[inline]
-    pub fn spans_due(&self, rear_wheel_m: f64) -> usize {
+    pub(crate) fn spans_due(&self, rear_wheel_m: f64) -> usize {
         let ahead = self.to_local(rear_wheel_m) - self.rear_low_m;
         if ahead < self.spacing_m {
             0
@@ -141,7 +141,7 @@ impl TrackWindow {
     /// track's slice, `track.dofs()` long) forward by `spans` sleeper spans in place: the rail
     /// through its sleeper values, the sleepers and ballast blocks directly; the new front entries
     /// are at rest. Does not move the origin ([`commit`](Self::commit) does, once for all vectors).
-    pub fn shift_state(&mut self, track: &Track, spans: usize, x: &mut [f64]) {
+    pub(crate) fn shift_state(&mut self, track: &Track, spans: usize, x: &mut [f64]) {
         let (nm, ns) = (track.mode_count(), track.sleeper_count());
         debug_assert_eq!(x.len(), track.dofs());
         let (q, rest) = x.split_at_mut(nm);
@@ -160,7 +160,7 @@ impl TrackWindow {
 
     /// Move the origin forward by `spans` (after [`shift_state`](Self::shift_state) on every
     /// state vector).
-    pub fn commit(&mut self, spans: usize) {
+    pub(crate) fn commit(&mut self, spans: usize) {
         self.shifts += spans as u64;
     }
 }

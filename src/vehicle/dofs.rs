@@ -16,25 +16,25 @@
 //! angles belong to the drive units and follow them in the monolithic model.
 
 /// Offset of the longitudinal coordinate within a body.
-pub const X: usize = 0;
+pub(crate) const X: usize = 0;
 /// Offset of the vertical coordinate within a body.
-pub const Z: usize = 1;
+pub(crate) const Z: usize = 1;
 /// Offset of the rotation (pitch, or spin for a wheelset) within a body.
-pub const ROT: usize = 2;
+pub(crate) const ROT: usize = 2;
 
 /// Car body base index.
-pub const CARBODY: usize = 0;
+pub(crate) const CARBODY: usize = 0;
 /// Number of bogies, wheelsets (= drives, = motors).
-pub const BOGIES: usize = 2;
+pub(crate) const BOGIES: usize = 2;
 /// Number of wheelsets, motors and drives.
-pub const AXLES: usize = 4;
+pub(crate) const AXLES: usize = 4;
 /// Body DOFs (car body, bogies, wheelsets, motors).
-pub const BODY_DOFS: usize = 33;
+pub(crate) const BODY_DOFS: usize = 33;
 /// All vehicle DOFs with the four pinion angles.
 pub const VEHICLE_DOFS: usize = BODY_DOFS + AXLES;
 
 /// Base index of bogie `j` (0 = front).
-pub const fn bogie(j: usize) -> usize {
+pub(crate) const fn bogie(j: usize) -> usize {
     3 + 3 * j
 }
 
@@ -44,7 +44,7 @@ pub const fn wheelset(k: usize) -> usize {
 }
 
 /// Base index of the motor of drive `k`.
-pub const fn motor(k: usize) -> usize {
+pub(crate) const fn motor(k: usize) -> usize {
     21 + 3 * k
 }
 
@@ -54,12 +54,12 @@ pub const fn pinion(k: usize) -> usize {
 }
 
 /// Bogie (0 = front) carrying wheelset `k`.
-pub const fn bogie_of(k: usize) -> usize {
+pub(crate) const fn bogie_of(k: usize) -> usize {
     k / 2
 }
 
 /// Name of vehicle DOF `i` (1-based body numbers, as in the output channels), e.g. `wheelset[2].z`.
-pub fn dof_name(i: usize) -> String {
+pub(crate) fn dof_name(i: usize) -> String {
     const LINEAR: [&str; 3] = ["x", "z", "pitch"];
     const WHEEL: [&str; 3] = ["x", "z", "spin"];
     match i {

@@ -21,7 +21,7 @@ pub struct BodyPoint {
 
 impl BodyPoint {
     /// A point on a body with a pitch coordinate (car body, bogie, motor).
-    pub fn on_pitching(base: usize, rx: f64, rz: f64) -> Self {
+    pub(crate) fn on_pitching(base: usize, rx: f64, rz: f64) -> Self {
         Self {
             base,
             pitches: true,
@@ -31,7 +31,7 @@ impl BodyPoint {
     }
 
     /// The centre of a wheelset (no pitch).
-    pub fn wheelset_centre(base: usize) -> Self {
+    pub(crate) fn wheelset_centre(base: usize) -> Self {
         Self {
             base,
             pitches: false,
@@ -43,7 +43,7 @@ impl BodyPoint {
     /// Displacement `(x - beta r_z, z + beta r_x)` of the point from the coordinates `q`
     /// (displacements or, by linearity, velocities).
     #[inline]
-    pub fn motion(&self, q: &[f64]) -> (f64, f64) {
+    pub(crate) fn motion(&self, q: &[f64]) -> (f64, f64) {
         let (x, z) = (q[self.base], q[self.base + 1]);
         if self.pitches {
             let beta = q[self.base + 2];
@@ -56,7 +56,7 @@ impl BodyPoint {
     /// Adds the generalised forces of a force `(fx, fz)` at the point to `f`: the force on the
     /// body and, for a pitching body, the moment `r_x F_z - r_z F_x`.
     #[inline]
-    pub fn apply(&self, fx: f64, fz: f64, f: &mut [f64]) {
+    pub(crate) fn apply(&self, fx: f64, fz: f64, f: &mut [f64]) {
         f[self.base] += fx;
         f[self.base + 1] += fz;
         if self.pitches {

@@ -71,7 +71,7 @@ pub struct DriveLoads {
 
 impl DriveLoads {
     /// The loads of a drive from its mesh state and motor torque.
-    pub fn from_mesh(mesh: &MeshState, motor_torque_nm: f64) -> Self {
+    pub(crate) fn from_mesh(mesh: &MeshState, motor_torque_nm: f64) -> Self {
         Self {
             gear_force_x_n: mesh.gear_force_x_n,
             gear_force_z_n: mesh.gear_force_z_n,
@@ -109,7 +109,7 @@ pub struct Vehicle {
 
 impl Vehicle {
     /// Builds the bodies and connections from the parameters and the motor layout.
-    pub fn new(params: VehicleParams, layout: MotorLayout) -> Result<Self, InputError> {
+    pub(crate) fn new(params: VehicleParams, layout: MotorLayout) -> Result<Self, InputError> {
         params.validate()?;
         InputError::check_positive("gear.centre_distance_m", layout.centre_distance_m)?;
         if layout.centre_distance_m >= params.nose_from_axle_m {
@@ -259,7 +259,7 @@ impl Vehicle {
     }
 
     /// The parameters.
-    pub fn params(&self) -> &VehicleParams {
+    pub(crate) fn params(&self) -> &VehicleParams {
         &self.params
     }
 
@@ -269,7 +269,7 @@ impl Vehicle {
     }
 
     /// Mass or inertia of each body coordinate (kg or kg m^2).
-    pub fn masses(&self) -> &[f64; BODY_DOFS] {
+    pub(crate) fn masses(&self) -> &[f64; BODY_DOFS] {
         &self.mass
     }
 
@@ -279,7 +279,7 @@ impl Vehicle {
     }
 
     /// Generalised forces of suspension and gravity only, written (not added) into `f`.
-    pub fn internal_forces(&self, u: &[f64], v: &[f64], f: &mut [f64]) {
+    pub(crate) fn internal_forces(&self, u: &[f64], v: &[f64], f: &mut [f64]) {
         f[..BODY_DOFS].copy_from_slice(&self.gravity);
         for c in &self.connections {
             c.add_forces(u, v, f);
@@ -287,7 +287,7 @@ impl Vehicle {
     }
 
     /// Adds the generalised forces of the external loads to `f`.
-    pub fn add_external_forces(&self, loads: &VehicleLoads, f: &mut [f64]) {
+    pub(crate) fn add_external_forces(&self, loads: &VehicleLoads, f: &mut [f64]) {
         let radius = self.params.wheel_radius_m;
         for k in 0..AXLES {
             let w = dofs::wheelset(k);
@@ -317,13 +317,13 @@ impl Vehicle {
     }
 
     /// Pinion centre motion (displacement or, from velocities, velocity) of drive `k`.
-    pub fn pinion_centre(&self, k: usize, q: &[f64]) -> (f64, f64) {
+    pub(crate) fn pinion_centre(&self, k: usize, q: &[f64]) -> (f64, f64) {
         self.pinion_point[k].motion(q)
     }
 
     /// What drive `k` needs from the bodies (gear angle and speed = wheelset spin, gear centre =
     /// axle centre, pinion centre on the motor housing), with the motor torque.
-    pub fn drive_inputs(
+    pub(crate) fn drive_inputs(
         &self,
         k: usize,
         u: &[f64],
@@ -349,7 +349,7 @@ impl Vehicle {
     }
 
     /// Distance of each wheelset ahead of the rearmost one in the unloaded geometry (m).
-    pub fn wheelset_positions_from_rear_m(&self) -> [f64; AXLES] {
+    pub(crate) fn wheelset_positions_from_rear_m(&self) -> [f64; AXLES] {
         let rear = self.params.wheelset_offset_m(AXLES - 1);
         std::array::from_fn(|k| self.params.wheelset_offset_m(k) - rear)
     }

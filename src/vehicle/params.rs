@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 use crate::InputError;
 
 /// Standard gravity (m/s^2).
-pub const GRAVITY_M_S2: f64 = 9.81;
+pub(crate) const GRAVITY_M_S2: f64 = 9.81;
 
 /// The locomotive in the vertical-longitudinal plane, both sides lumped (stiffnesses and dampings
 /// are per wheelset or per bogie, both sides together).
@@ -128,7 +128,7 @@ impl Default for VehicleParams {
 impl VehicleParams {
     /// Checks every field (finite, positive or non-negative as it must be); errors are prefixed
     /// `vehicle.` and name the value and the limit.
-    pub fn validate(&self) -> Result<(), InputError> {
+    pub(crate) fn validate(&self) -> Result<(), InputError> {
         let positive = [
             ("carbody_mass_kg", self.carbody_mass_kg),
             (
@@ -223,7 +223,7 @@ impl VehicleParams {
     }
 
     /// Total mass of the locomotive (kg): car body, two bogies, four wheelsets, four motors.
-    pub fn total_mass_kg(&self) -> f64 {
+    pub(crate) fn total_mass_kg(&self) -> f64 {
         self.carbody_mass_kg
             + 2.0 * self.bogie_mass_kg
             + 4.0 * (self.wheelset_mass_kg + self.motor_mass_kg)
@@ -231,7 +231,7 @@ impl VehicleParams {
 
     /// Longitudinal position of wheelset `k` (0-based, 0 = leading) from the car body centre (m):
     /// `+l_c + l_w`, `+l_c - l_w`, `-l_c + l_w`, `-l_c - l_w`.
-    pub fn wheelset_offset_m(&self, k: usize) -> f64 {
+    pub(crate) fn wheelset_offset_m(&self, k: usize) -> f64 {
         let bogie = if k < 2 { 1.0 } else { -1.0 };
         let axle = if k % 2 == 0 { 1.0 } else { -1.0 };
         bogie * self.half_bogie_spacing_m + axle * self.half_wheelbase_m
@@ -239,12 +239,12 @@ impl VehicleParams {
 
     /// Distance from the rearmost to the leading wheelset (m): `2 (l_c + l_w)`, the first of
     /// [`crate::vehicle::Vehicle::wheelset_positions_from_rear_m`], without building the vehicle.
-    pub fn wheel_span_m(&self) -> f64 {
+    pub(crate) fn wheel_span_m(&self) -> f64 {
         self.wheelset_offset_m(0) - self.wheelset_offset_m(crate::vehicle::dofs::AXLES - 1)
     }
 
     /// Longitudinal position of bogie `j` (0 = front) from the car body centre (m): `+-l_c`.
-    pub fn bogie_offset_m(&self, j: usize) -> f64 {
+    pub(crate) fn bogie_offset_m(&self, j: usize) -> f64 {
         if j == 0 {
             self.half_bogie_spacing_m
         } else {

@@ -79,7 +79,7 @@ impl Default for SpeedProfile {
 
 impl SpeedProfile {
     /// Checks the fields (errors prefixed `speed_profile.`).
-    pub fn validate(&self) -> Result<(), InputError> {
+    pub(crate) fn validate(&self) -> Result<(), InputError> {
         InputError::check_range("speed_profile.change_pct", self.change_pct, -20.0, 20.0)?;
         if self.kind == SpeedProfileKind::Sine
             && !(self.period_s >= 0.5 && self.period_s.is_finite())
@@ -94,7 +94,7 @@ impl SpeedProfile {
     }
 
     /// Largest target acceleration \[m/s^2\] over the run.
-    pub fn peak_acceleration_m_s2(&self, v0_m_s: f64, duration_s: f64) -> f64 {
+    pub(crate) fn peak_acceleration_m_s2(&self, v0_m_s: f64, duration_s: f64) -> f64 {
         let c = (self.change_pct / 100.0).abs();
         match self.kind {
             SpeedProfileKind::Constant => 0.0,
@@ -104,7 +104,7 @@ impl SpeedProfile {
     }
 
     /// Target speed at time `t` \[m/s\] for the scenario speed `v0_m_s` and duration `duration_s`.
-    pub fn speed_m_s(&self, v0_m_s: f64, duration_s: f64, t: f64) -> f64 {
+    pub(crate) fn speed_m_s(&self, v0_m_s: f64, duration_s: f64, t: f64) -> f64 {
         let c = self.change_pct / 100.0;
         match self.kind {
             SpeedProfileKind::Constant => v0_m_s,
@@ -114,7 +114,7 @@ impl SpeedProfile {
     }
 
     /// Target acceleration `dv/dt` at time `t` \[m/s^2\].
-    pub fn acceleration_m_s2(&self, v0_m_s: f64, duration_s: f64, t: f64) -> f64 {
+    pub(crate) fn acceleration_m_s2(&self, v0_m_s: f64, duration_s: f64, t: f64) -> f64 {
         let c = self.change_pct / 100.0;
         match self.kind {
             SpeedProfileKind::Constant => 0.0,
@@ -127,7 +127,7 @@ impl SpeedProfile {
 
     /// Distance covered in `duration_s` at the target speed \[m\] (the integral of
     /// [`Self::speed_m_s`]; `v0 T` for the constant profile, computed as that product).
-    pub fn distance_m(&self, v0_m_s: f64, duration_s: f64) -> f64 {
+    pub(crate) fn distance_m(&self, v0_m_s: f64, duration_s: f64) -> f64 {
         let c = self.change_pct / 100.0;
         match self.kind {
             SpeedProfileKind::Constant => v0_m_s * duration_s,

@@ -39,7 +39,7 @@ impl Vehicle {
     /// Static equilibrium with wheelset `k` at height `wheelset_z_m[k]` (m, up), the car body x at
     /// `carbody_x_m`, under the external `loads` (their normal forces are ignored: they are the
     /// unknown reactions). Fails if the suspension leaves a body unrestrained.
-    pub fn static_solution(
+    pub(crate) fn static_solution(
         &self,
         wheelset_z_m: &[f64; AXLES],
         carbody_x_m: f64,

@@ -25,7 +25,7 @@ pub struct Connection {
 impl Connection {
     /// Force `(F_x, F_z)` of the connection on point `a` at displacements `u`, velocities `v`.
     #[inline]
-    pub fn force_on_a(&self, u: &[f64], v: &[f64]) -> (f64, f64) {
+    pub(crate) fn force_on_a(&self, u: &[f64], v: &[f64]) -> (f64, f64) {
         let (ax, az) = self.a.motion(u);
         let (bx, bz) = self.b.motion(u);
         let (avx, avz) = self.a.motion(v);
@@ -38,7 +38,7 @@ impl Connection {
 
     /// Adds the connection's generalised forces on both bodies to `f`.
     #[inline]
-    pub fn add_forces(&self, u: &[f64], v: &[f64], f: &mut [f64]) {
+    pub(crate) fn add_forces(&self, u: &[f64], v: &[f64], f: &mut [f64]) {
         let (fx, fz) = self.force_on_a(u, v);
         self.a.apply(fx, fz, f);
         self.b.apply(-fx, -fz, f);

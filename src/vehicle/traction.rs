@@ -51,7 +51,7 @@ impl Default for TractionParams {
 
 impl TractionParams {
     /// Checks every field; errors are prefixed `traction.`.
-    pub fn validate(&self) -> Result<(), InputError> {
+    pub(crate) fn validate(&self) -> Result<(), InputError> {
         InputError::check_positive(
             "traction.rated_power_per_motor_w",
             self.rated_power_per_motor_w,
@@ -81,7 +81,7 @@ pub struct TractionCharacteristic {
 
 impl TractionCharacteristic {
     /// From the parameters, the wheel radius `R` (m) and the gear ratio `z2 / z1`.
-    pub fn new(params: &TractionParams, wheel_radius_m: f64, gear_ratio: f64) -> Self {
+    pub(crate) fn new(params: &TractionParams, wheel_radius_m: f64, gear_ratio: f64) -> Self {
         Self {
             rated_power_w: params.rated_power_per_motor_w,
             base_rotor_speed_rad_s: params.base_speed_kmh / 3.6 / wheel_radius_m * gear_ratio,
@@ -90,7 +90,7 @@ impl TractionCharacteristic {
 
     /// Largest torque per motor (N m) at rotor speed `omega` (rad/s):
     /// `min(P / omega_base, P / |omega|)`.
-    pub fn max_torque_nm(&self, rotor_speed_rad_s: f64) -> f64 {
+    pub(crate) fn max_torque_nm(&self, rotor_speed_rad_s: f64) -> f64 {
         let omega = rotor_speed_rad_s.abs().max(self.base_rotor_speed_rad_s);
         self.rated_power_w / omega
     }
@@ -113,7 +113,7 @@ impl SpeedController {
     /// A controller starting in steady running at `speed_m_s` with the tractive effort
     /// `feedforward_n` (N); `torque_per_newton = R / (4 z2/z1)` converts the total tractive effort
     /// into the torque of one motor.
-    pub fn new(
+    pub(crate) fn new(
         params: &TractionParams,
         speed_m_s: f64,
         feedforward_n: f64,
@@ -132,7 +132,7 @@ impl SpeedController {
 
     /// One controller period `dt` (s): filters the measured speed, returns the torque per motor
     /// (N m) `T = (F_ff + K_p e + K_p / T_i int e) R / (4 i)`, clamped to `+-max_torque_nm`.
-    pub fn update(
+    pub(crate) fn update(
         &mut self,
         dt: f64,
         target_m_s: f64,
@@ -153,7 +153,7 @@ impl SpeedController {
 
     /// Sets the tractive effort fed forward (N): the steady train resistance plus, with a speed
     /// profile, the force that accelerates the locomotive along it.
-    pub fn set_feedforward_n(&mut self, feedforward_n: f64) {
+    pub(crate) fn set_feedforward_n(&mut self, feedforward_n: f64) {
         self.feedforward_n = feedforward_n;
     }
 
@@ -164,7 +164,7 @@ impl SpeedController {
 }
 
 /// Steady pull of the trailing train (N, positive = resisting): `f 4 P / V`.
-pub fn train_resistance_n(params: &TractionParams, speed_m_s: f64) -> f64 {
+pub(crate) fn train_resistance_n(params: &TractionParams, speed_m_s: f64) -> f64 {
     params.train_power_fraction * AXLES as f64 * params.rated_power_per_motor_w / speed_m_s
 }
 

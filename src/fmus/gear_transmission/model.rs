@@ -204,7 +204,7 @@ const DOCUMENTATION: &str = include_str!("documentation.html");
 impl GearTransmission {
     /// Highest output derivative order: the polynomial through up to 9 sub-step values, exact at
     /// every sub-step for communication steps of up to 8 internal steps.
-    pub const OUTPUT_DERIVATIVE_ORDER: u32 = 8;
+    pub(crate) const OUTPUT_DERIVATIVE_ORDER: u32 = 8;
 
     /// The ten outputs of `sim` now.
     fn outputs_of(sim: &DriveSimulation<TvmsTable>) -> [f64; 10] {

@@ -84,7 +84,7 @@ pub fn crack_profile_code(profile: CrackProfile) -> i32 {
 }
 
 /// The crack profile of an FMU code (None outside 0..=2).
-pub fn crack_profile_of_code(code: i32) -> Option<CrackProfile> {
+pub(crate) fn crack_profile_of_code(code: i32) -> Option<CrackProfile> {
     match code {
         0 => Some(CrackProfile::Uniform),
         1 => Some(CrackProfile::Parabolic),
@@ -180,7 +180,7 @@ pub static PARAMETERS: [Parameter<GearTransmissionParams>; 26] = [
 
 /// Largest tooth count of either wheel the FMU accepts (far above any traction gear; the
 /// library's undercut and pointed-tooth checks give the real lower limits).
-pub const MAX_TEETH: f64 = 1000.0;
+pub(crate) const MAX_TEETH: f64 = 1000.0;
 
 /// The FMU value (SI) of Real parameter `vr` for a value in the library's unit, e.g.
 /// `to_fmu(VR_CRACK_DEPTH, 5.0)` = 0.005 m: the one conversion the FMU, the co-simulation's
@@ -240,7 +240,7 @@ pub fn variables() -> Vec<crate::fmi::Variable> {
 
 /// The Enumeration type of `crack.profile` (the codes of [`crack_profile_code`]; the variable is
 /// read and written with the Integer functions, a master may show the names).
-pub static CRACK_PROFILE_TYPE: EnumerationType = EnumerationType {
+pub(crate) static CRACK_PROFILE_TYPE: EnumerationType = EnumerationType {
     name: "CrackProfile",
     description: "Crack depth along the face width (Chen & Shao 2011)",
     items: &[
@@ -264,7 +264,7 @@ pub static CRACK_PROFILE_TYPE: EnumerationType = EnumerationType {
 
 /// FMU name, SI value and unit of Real parameter `vr` for a value in the library's unit (the
 /// start value a master writes for it); `vr` is one of the Real `VR_*` parameters.
-pub fn fmu_start(vr: u32, library_value: f64) -> (&'static str, f64, &'static str) {
+pub(crate) fn fmu_start(vr: u32, library_value: f64) -> (&'static str, f64, &'static str) {
     (
         parameter_name(vr),
         to_fmu(vr, library_value),

@@ -34,19 +34,19 @@ pub const VR_PINION_CENTER_VZ: u32 = 10;
 /// Value reference of output `gear_force_x` (N).
 pub const VR_GEAR_FORCE_X: u32 = 100;
 /// Value reference of output `gear_force_z` (N).
-pub const VR_GEAR_FORCE_Z: u32 = 101;
+pub(crate) const VR_GEAR_FORCE_Z: u32 = 101;
 /// Value reference of output `gear_torque` (N.m).
-pub const VR_GEAR_TORQUE: u32 = 102;
+pub(crate) const VR_GEAR_TORQUE: u32 = 102;
 /// Value reference of output `pinion_force_x` (N).
-pub const VR_PINION_FORCE_X: u32 = 103;
+pub(crate) const VR_PINION_FORCE_X: u32 = 103;
 /// Value reference of output `pinion_force_z` (N).
-pub const VR_PINION_FORCE_Z: u32 = 104;
+pub(crate) const VR_PINION_FORCE_Z: u32 = 104;
 /// Value reference of output `mesh_force` (N).
 pub const VR_MESH_FORCE: u32 = 105;
 /// Value reference of output `mesh_stiffness` (N/m).
-pub const VR_MESH_STIFFNESS: u32 = 106;
+pub(crate) const VR_MESH_STIFFNESS: u32 = 106;
 /// Value reference of output `dte` (m).
-pub const VR_DTE: u32 = 107;
+pub(crate) const VR_DTE: u32 = 107;
 /// Value reference of output `pinion_angle` (rad).
 pub const VR_PINION_ANGLE: u32 = 108;
 /// Value reference of output `pinion_speed` (rad/s).
@@ -78,9 +78,9 @@ const _: () = {
 // `super::parameters` declares each once.
 
 /// `gear.module` (m).
-pub const VR_MODULE: u32 = 200;
+pub(crate) const VR_MODULE: u32 = 200;
 /// `gear.pressure_angle` (rad).
-pub const VR_PRESSURE_ANGLE: u32 = 201;
+pub(crate) const VR_PRESSURE_ANGLE: u32 = 201;
 /// `gear.addendum_coeff` (1).
 pub const VR_ADDENDUM_COEFF: u32 = 202;
 /// `gear.dedendum_coeff` (1).
@@ -88,17 +88,17 @@ pub const VR_DEDENDUM_COEFF: u32 = 203;
 /// `gear.clearance_coeff` (1).
 pub const VR_CLEARANCE_COEFF: u32 = 204;
 /// `gear.fillet_radius_coeff` (1).
-pub const VR_FILLET_RADIUS_COEFF: u32 = 205;
+pub(crate) const VR_FILLET_RADIUS_COEFF: u32 = 205;
 /// `gear.face_width` (m).
-pub const VR_FACE_WIDTH: u32 = 206;
+pub(crate) const VR_FACE_WIDTH: u32 = 206;
 /// `gear.youngs_modulus` (Pa).
-pub const VR_YOUNGS_MODULUS: u32 = 207;
+pub(crate) const VR_YOUNGS_MODULUS: u32 = 207;
 /// `gear.poisson_ratio` (1).
-pub const VR_POISSON_RATIO: u32 = 208;
+pub(crate) const VR_POISSON_RATIO: u32 = 208;
 /// `gear.pinion_bore_radius` (m).
-pub const VR_PINION_BORE_RADIUS: u32 = 209;
+pub(crate) const VR_PINION_BORE_RADIUS: u32 = 209;
 /// `gear.gear_bore_radius` (m).
-pub const VR_GEAR_BORE_RADIUS: u32 = 210;
+pub(crate) const VR_GEAR_BORE_RADIUS: u32 = 210;
 /// `crack.depth` (m).
 pub const VR_CRACK_DEPTH: u32 = 220;
 /// `crack.angle` (rad).
@@ -108,17 +108,17 @@ pub const VR_CRACK_LENGTH: u32 = 222;
 /// `rotor_inertia` (kg.m2).
 pub const VR_ROTOR_INERTIA: u32 = 230;
 /// `gear_side_inertia` (kg.m2).
-pub const VR_GEAR_SIDE_INERTIA: u32 = 231;
+pub(crate) const VR_GEAR_SIDE_INERTIA: u32 = 231;
 /// `mesh_damping_ratio` (1).
 pub const VR_MESH_DAMPING_RATIO: u32 = 232;
 /// `backlash` (m).
-pub const VR_BACKLASH: u32 = 233;
+pub(crate) const VR_BACKLASH: u32 = 233;
 /// `line_of_centres` (rad).
-pub const VR_LINE_OF_CENTRES: u32 = 234;
+pub(crate) const VR_LINE_OF_CENTRES: u32 = 234;
 /// `internal_step` (s).
 pub const VR_INTERNAL_STEP: u32 = 240;
 /// Integer `gear.pinion_teeth`.
-pub const VR_PINION_TEETH: u32 = 300;
+pub(crate) const VR_PINION_TEETH: u32 = 300;
 /// Integer `gear.gear_teeth`.
 pub const VR_GEAR_TEETH: u32 = 301;
 /// Integer `crack.profile` (code of [`super::parameters::crack_profile_code`]).
@@ -131,7 +131,7 @@ pub const VR_POINTS_PER_MESH: u32 = 304;
 pub const VR_SLICES: u32 = 305;
 
 /// The input names in value-reference order 0..=10.
-pub const INPUT_NAMES: [&str; 11] = [
+pub(crate) const INPUT_NAMES: [&str; 11] = [
     "motor_torque",
     "gear_angle",
     "gear_speed",

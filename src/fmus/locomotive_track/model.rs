@@ -543,7 +543,7 @@ const DOCUMENTATION: &str = include_str!("documentation.html");
 /// derivatives are forgotten (zero-order hold until the master sets new ones).
 impl LocomotiveTrack {
     /// Highest input derivative order taken (as GearTransmission's maxOutputDerivativeOrder).
-    pub const INPUT_DERIVATIVE_ORDER: usize = 8;
+    pub(crate) const INPUT_DERIVATIVE_ORDER: usize = 8;
 
     fn no_input_derivatives() -> InputDerivatives {
         InputDerivatives::new(AXLES * LOAD_INPUTS, Self::INPUT_DERIVATIVE_ORDER)

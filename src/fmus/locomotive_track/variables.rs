@@ -14,37 +14,37 @@ pub const VR_SPEED: u32 = 1;
 /// Value reference of the controller's target speed (m/s).
 pub const VR_TARGET_SPEED: u32 = 2;
 /// Value reference of the train resistance at the coupler (N).
-pub const VR_RESISTANCE: u32 = 3;
+pub(crate) const VR_RESISTANCE: u32 = 3;
 /// Value reference of the track length (m).
 pub const VR_TRACK_LENGTH: u32 = 4;
 /// Value reference of the rail mode ratio (-).
 pub const VR_MODE_RATIO: u32 = 5;
 /// Value reference of the internal step (s).
-pub const VR_STEP: u32 = 6;
+pub(crate) const VR_STEP: u32 = 6;
 /// Value reference of the irregularity class (Integer).
 pub const VR_CLASS: u32 = 7;
 /// Value reference of the irregularity seed (Integer).
-pub const VR_SEED: u32 = 8;
+pub(crate) const VR_SEED: u32 = 8;
 /// Value reference of the end margin of the track (m).
-pub const VR_END_MARGIN: u32 = 9;
+pub(crate) const VR_END_MARGIN: u32 = 9;
 
 /// First value reference of the vehicle parameters `vehicle.*` (10..=39, in the order of
 /// [`crate::vehicle::VehicleParams`]).
-pub const VR_VEHICLE: u32 = 10;
+pub(crate) const VR_VEHICLE: u32 = 10;
 /// Value reference of `vehicle.wheel_radius`.
-pub const VR_WHEEL_RADIUS: u32 = VR_VEHICLE + 10;
+pub(crate) const VR_WHEEL_RADIUS: u32 = VR_VEHICLE + 10;
 /// First value reference of the track parameters `track.*` (40..=54, in the order of
 /// [`crate::track::TrackParams`]; `track.mode_ratio` and `track.end_margin` keep 5 and 9).
-pub const VR_TRACK: u32 = 40;
+pub(crate) const VR_TRACK: u32 = 40;
 /// First value reference of the contact parameters `contact.*` (60..=64, in the order of
 /// [`crate::contact::ContactParams`]; the wheel radius is `vehicle.wheel_radius`).
-pub const VR_CONTACT: u32 = 60;
+pub(crate) const VR_CONTACT: u32 = 60;
 /// Value reference of `contact.contacts_per_wheelset` (Integer).
-pub const VR_CONTACTS_PER_WHEELSET: u32 = 65;
+pub(crate) const VR_CONTACTS_PER_WHEELSET: u32 = 65;
 /// Value reference of `drive.reaction_from_input` (Integer 0 or 1): whether the motor-torque
 /// reaction on each housing is the input `drive[k].airgap_torque` (1) or the torque command
 /// `drive[k].motor_torque` (0, the default; docs/model.md section 13.4).
-pub const VR_REACTION_FROM_INPUT: u32 = 66;
+pub(crate) const VR_REACTION_FROM_INPUT: u32 = 66;
 
 // Drive blocks from 100.
 
@@ -55,7 +55,7 @@ pub const fn drive_vr(k: usize) -> u32 {
 }
 /// Inputs of each drive block (`drive[k].<name>`, at `drive_vr(k) + i`): the five mesh loads of
 /// a GearTransmission, then the air-gap torque of an external motor model.
-pub const IN_NAMES: [&str; 6] = [
+pub(crate) const IN_NAMES: [&str; 6] = [
     "gear_force_x",
     "gear_force_z",
     "gear_torque",
@@ -66,9 +66,9 @@ pub const IN_NAMES: [&str; 6] = [
 /// Index in [`IN_NAMES`] (and offset from `drive_vr(k)`) of `drive[k].airgap_torque`: the motor's
 /// air-gap torque T_e (N.m), whose reaction -T_e acts on the housing when
 /// `drive.reaction_from_input` = 1 (ignored otherwise).
-pub const IN_AIRGAP_TORQUE: u32 = 5;
+pub(crate) const IN_AIRGAP_TORQUE: u32 = 5;
 /// Outputs of each drive block (name, unit, description; at `drive_vr(k) + 10 + i`).
-pub const OUT_NAMES: [(&str, &str, &str); 11] = [
+pub(crate) const OUT_NAMES: [(&str, &str, &str); 11] = [
     (
         "motor_torque",
         "N.m",
@@ -102,7 +102,7 @@ pub const OUT_NAMES: [(&str, &str, &str); 11] = [
     ("pinion_center_vz", "m/s", "Pinion centre velocity z"),
 ];
 /// Measured responses of wheelset/motor `k` (`{k}` is replaced; at `drive_vr(k) + 30 + i`).
-pub const AXLE_NAMES: [(&str, &str); 6] = [
+pub(crate) const AXLE_NAMES: [(&str, &str); 6] = [
     ("wheelset[{k}].acc_z", "m/s2"),
     ("wheelset[{k}].acc_x", "m/s2"),
     ("motor[{k}].acc_z", "m/s2"),
@@ -115,18 +115,18 @@ pub const AXLE_NAMES: [(&str, &str); 6] = [
 /// Value reference of `carbody.acc_z`; `carbody.acc_x`, `carbody.acc_pitch` follow, then
 /// `bogie[j].acc_z`, `bogie[j].acc_pitch` at `1010 + 10 (j - 1)`, `vehicle.speed` 1030,
 /// `vehicle.position` 1031.
-pub const VR_CARBODY: u32 = 1000;
+pub(crate) const VR_CARBODY: u32 = 1000;
 /// Value reference of `bogie[1].acc_z`.
-pub const VR_BOGIE: u32 = 1010;
+pub(crate) const VR_BOGIE: u32 = 1010;
 /// Value reference of `vehicle.speed`.
-pub const VR_VEHICLE_SPEED: u32 = 1030;
+pub(crate) const VR_VEHICLE_SPEED: u32 = 1030;
 /// Value reference of `vehicle.position`.
-pub const VR_VEHICLE_POSITION: u32 = 1031;
+pub(crate) const VR_VEHICLE_POSITION: u32 = 1031;
 
 /// The body DOF whose acceleration output `vr` reports (`carbody.acc_*`, `bogie[j].acc_*`,
 /// `wheelset[k].acc_*`, `motor[k].acc_*`), None for the other outputs. The model reads its
 /// accelerations through this table, and the ModelStructure is derived from it.
-pub fn acceleration_dof(vr: u32) -> Option<usize> {
+pub(crate) fn acceleration_dof(vr: u32) -> Option<usize> {
     if (VR_CARBODY..VR_CARBODY + 3).contains(&vr) {
         return Some(CARBODY + [Z, X, ROT][(vr - VR_CARBODY) as usize]);
     }

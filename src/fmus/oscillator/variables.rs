@@ -13,12 +13,12 @@ pub const VR_ACCELERATION: u32 = 3;
 /// Value reference of the mass parameter, kg.
 pub const VR_MASS: u32 = 10;
 /// Value reference of the stiffness parameter, N/m.
-pub const VR_STIFFNESS: u32 = 11;
+pub(crate) const VR_STIFFNESS: u32 = 11;
 /// Value reference of the damping parameter, N.s/m.
-pub const VR_DAMPING: u32 = 12;
+pub(crate) const VR_DAMPING: u32 = 12;
 /// Value reference of the initial position parameter, m.
 pub const VR_X0: u32 = 13;
 /// Value reference of the initial velocity parameter, m/s.
-pub const VR_V0: u32 = 14;
+pub(crate) const VR_V0: u32 = 14;
 /// Value reference of the maximum internal step, s.
-pub const VR_STEP: u32 = 15;
+pub(crate) const VR_STEP: u32 = 15;

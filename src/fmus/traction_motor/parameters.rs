@@ -69,7 +69,7 @@ pub fn variables() -> Vec<Variable> {
 impl TractionMotorParams {
     /// The motor's parameters, validated: the ranges of [`PARAMETERS`], then the library's own
     /// checks (named as FMU parameters).
-    pub fn motor(&self) -> Result<MotorParams, InputError> {
+    pub(crate) fn motor(&self) -> Result<MotorParams, InputError> {
         parameter::check_ranges(&PARAMETERS, self)?;
         let mut m = self.motor.clone();
         // The range check makes the pole pairs 1..=12.

@@ -13,7 +13,7 @@ use crate::study::ranking::most_sensitive;
 use crate::study::{CrackGrowth, ReplicatedStudy};
 
 /// The indicators of the figures and of the closing summary (the paper's four).
-pub const MAIN_INDICATORS: [&str; 4] = ["fm4", "m6a", "m8a", "na4"];
+pub(crate) const MAIN_INDICATORS: [&str; 4] = ["fm4", "m6a", "m8a", "na4"];
 
 /// Writes every replica output into `dir`, appends the detection section to `dir/report.md`
 /// and returns the files written.
@@ -211,7 +211,7 @@ fn spread_panels(study: &ReplicatedStudy, channel: &str) -> Vec<Panel> {
 }
 
 /// Smallest detectable crack of `d` as text.
-pub fn smallest_text(study: &ReplicatedStudy, d: &IndicatorDetection) -> String {
+pub(crate) fn smallest_text(study: &ReplicatedStudy, d: &IndicatorDetection) -> String {
     match d.smallest_case {
         Some(c) => {
             let case = &study.cases()[c];
@@ -256,7 +256,7 @@ fn verdict(rows: &[&IndicatorDetection], best_sensitive: &str, best_detect: &str
 }
 
 /// The detection section of `report.md`.
-pub fn render_section(study: &ReplicatedStudy) -> String {
+pub(crate) fn render_section(study: &ReplicatedStudy) -> String {
     let c = &study.config;
     let mut s = String::new();
     let r = c.detection.replicas;

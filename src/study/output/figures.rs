@@ -65,7 +65,7 @@ const INDICATOR_PANELS: [(&str, &[&str]); 5] = [
 
 /// The figure files written.
 #[derive(Debug, Clone, PartialEq, Default)]
-pub struct FigureSet {
+pub(crate) struct FigureSet {
     /// `tvms.png`.
     pub tvms: PathBuf,
     /// `(channel, spectra_<channel>.png)`.
@@ -85,7 +85,7 @@ impl FigureSet {
 }
 
 /// Writes every figure into `dir`.
-pub fn write_figures(result: &StudyResult, dir: &Path) -> Result<FigureSet, OutputError> {
+pub(crate) fn write_figures(result: &StudyResult, dir: &Path) -> Result<FigureSet, OutputError> {
     let tvms = dir.join("tvms.png");
     save_png(&tvms, &tvms_panels(result), WIDTH, PANEL_HEIGHT)?;
     let mut set = FigureSet {
@@ -108,7 +108,7 @@ pub fn write_figures(result: &StudyResult, dir: &Path) -> Result<FigureSet, Outp
 }
 
 /// Legend text of a case.
-pub fn case_label(r: &CaseResult, growth: CrackGrowth) -> String {
+pub(crate) fn case_label(r: &CaseResult, growth: CrackGrowth) -> String {
     if r.case.is_healthy() {
         return format!("case {}: healthy", r.case.index);
     }

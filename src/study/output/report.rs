@@ -12,7 +12,7 @@ use crate::study::ranking::{IndicatorTrend, MONOTONE_RHO, chance_probability, mo
 use crate::study::{CrackGrowth, StudyResult};
 
 /// Rows of the per-channel table of the most sensitive indicators.
-pub const TOP_ROWS: usize = 6;
+pub(crate) const TOP_ROWS: usize = 6;
 
 /// Degrees of freedom of the vehicle with its drives, without track (37).
 const VEHICLE_DOFS: usize = crate::vehicle::dofs::VEHICLE_DOFS;
@@ -23,10 +23,10 @@ fn dofs(r: &StudyResult) -> usize {
 }
 
 /// The paper's most sensitive indicator.
-pub const PAPER_INDICATOR: &str = "m8a";
+pub(crate) const PAPER_INDICATOR: &str = "m8a";
 
 /// Writes `report.md` next to the figures of `figs`.
-pub fn write_report(
+pub(crate) fn write_report(
     result: &StudyResult,
     figs: &FigureSet,
     path: &Path,
@@ -36,7 +36,7 @@ pub fn write_report(
 }
 
 /// The report's Markdown text.
-pub fn render(result: &StudyResult, figs: &FigureSet) -> String {
+pub(crate) fn render(result: &StudyResult, figs: &FigureSet) -> String {
     let mut s = String::new();
     header(&mut s, result);
     cases(&mut s, result);
@@ -323,14 +323,14 @@ fn paper(s: &mut String, r: &StudyResult) {
 }
 
 /// Whether `indicator` is one of the order-spectrum statistics (the frequency-domain set).
-pub fn is_spectrum_statistic(indicator: &str) -> bool {
+pub(crate) fn is_spectrum_statistic(indicator: &str) -> bool {
     indicator.starts_with("spectrum_")
         || indicator.starts_with("frequency_")
         || indicator == "rms_frequency"
 }
 
 /// Indicator name as printed: `m8a` -> `M8A`, `spectrum_kurtosis` stays as is.
-pub fn display_name(indicator: &str) -> String {
+pub(crate) fn display_name(indicator: &str) -> String {
     match indicator {
         "fm0" | "fm4" | "m6a" | "m8a" | "na4" | "nb4" | "rms" => indicator.to_uppercase(),
         other => other.to_string(),

@@ -7,7 +7,7 @@ use super::OutputError;
 use crate::study::StudyResult;
 
 /// Columns of `indicators.csv` before the indicators.
-pub const INDICATOR_KEY_COLUMNS: [&str; 7] = [
+pub(crate) const INDICATOR_KEY_COLUMNS: [&str; 7] = [
     "case",
     "crack_depth [mm]",
     "crack_depth [% of limit]",
@@ -18,7 +18,7 @@ pub const INDICATOR_KEY_COLUMNS: [&str; 7] = [
 ];
 
 /// Columns of `ranking.csv`.
-pub const RANKING_COLUMNS: [&str; 9] = [
+pub(crate) const RANKING_COLUMNS: [&str; 9] = [
     "channel",
     "rank",
     "indicator",
@@ -32,7 +32,7 @@ pub const RANKING_COLUMNS: [&str; 9] = [
 
 /// Writes `indicators.csv`: the key columns, then every indicator by its name (dimensionless but
 /// for `rms` and `peak_to_peak`, in the channel's unit).
-pub fn write_indicators(result: &StudyResult, path: &Path) -> Result<PathBuf, OutputError> {
+pub(crate) fn write_indicators(result: &StudyResult, path: &Path) -> Result<PathBuf, OutputError> {
     let err = |e| OutputError::csv(path, e);
     let mut w = csv::Writer::from_path(path).map_err(err)?;
     let Some(first) = result.results.first().and_then(|r| r.channels.first()) else {
@@ -103,7 +103,10 @@ const INDICATOR_KEY_LEGEND: [(&str, &str, &str); 7] = [
 /// Writes `indicators_units.csv` beside `indicators.csv`: `column, unit, description` for every
 /// column (the indicators' units from [`crate::signal::indicators::indicator_legend`], for the
 /// channels' common unit, or written as powers of `signal unit` when the channels differ).
-pub fn write_indicator_units(result: &StudyResult, path: &Path) -> Result<PathBuf, OutputError> {
+pub(crate) fn write_indicator_units(
+    result: &StudyResult,
+    path: &Path,
+) -> Result<PathBuf, OutputError> {
     let err = |e| OutputError::csv(path, e);
     let mut units: Vec<&str> = result
         .results
@@ -128,7 +131,7 @@ pub fn write_indicator_units(result: &StudyResult, path: &Path) -> Result<PathBu
 
 /// Writes `ranking.csv`: per channel, every indicator in ranking order (see
 /// [`crate::study::ranking`]).
-pub fn write_ranking(result: &StudyResult, path: &Path) -> Result<PathBuf, OutputError> {
+pub(crate) fn write_ranking(result: &StudyResult, path: &Path) -> Result<PathBuf, OutputError> {
     let err = |e| OutputError::csv(path, e);
     let mut w = csv::Writer::from_path(path).map_err(err)?;
     w.write_record(RANKING_COLUMNS).map_err(err)?;
