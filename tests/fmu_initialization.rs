@@ -480,7 +480,13 @@ fn locomotive_track_declares_exactly_the_inputs_and_parameters_its_outputs_move_
             _ => {
                 accelerating(h);
                 let x = defaults.get_integer(p.vr).unwrap();
-                assert_eq!(h.set_integer(&[p.vr], &[x - 1]), fmi2OK, "{}", var.name);
+                // Upwards from a default at the bottom of its range (drive.reaction_from_input).
+                let x1 = if p.min.is_some_and(|m| f64::from(x - 1) < m) {
+                    x + 1
+                } else {
+                    x - 1
+                };
+                assert_eq!(h.set_integer(&[p.vr], &[x1]), fmi2OK, "{}", var.name);
             }
         });
         let values = all_outputs(&mut h);
