@@ -196,8 +196,9 @@ pub fn named<'a, P>(table: &'a [Parameter<P>], name: &str) -> Option<&'a Paramet
 
 /// Read Real parameter `vr` in FMU units (None: not a Real parameter of the table).
 pub(crate) fn get_real<P>(table: &[Parameter<P>], p: &P, vr: u32) -> Option<f64> {
-    match find(table, vr)?.access {
-        Access::Real { get, .. } => Some(find(table, vr)?.scale.to_si(get(p))),
+    let q = find(table, vr)?;
+    match q.access {
+        Access::Real { get, .. } => Some(q.scale.to_si(get(p))),
         Access::Integer { .. } => None,
     }
 }

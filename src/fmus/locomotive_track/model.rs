@@ -702,8 +702,11 @@ impl FmuModel for LocomotiveTrack {
     }
 
     fn get_real(&self, vr: u32) -> Result<f64, ModelError> {
-        if let Some(x) = parameter::get_real(&PARAMETERS, &self.params, vr) {
-            return Ok(x);
+        // Every parameter lies below the drive blocks (variables.rs), so the outputs and inputs
+        // read on every communication step skip the parameter table.
+        if vr < FIRST_BLOCK_VR {
+            return parameter::get_real(&PARAMETERS, &self.params, vr)
+                .ok_or(ModelError::UnknownReference { kind: "Real", vr });
         }
         if let Some(k) = Self::airgap_drive(vr) {
             return Ok(self.airgap_nm[k]);
@@ -726,8 +729,12 @@ impl FmuModel for LocomotiveTrack {
     }
 
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
-        let before = parameter::get_real(&PARAMETERS, &self.params, vr);
-        if parameter::set_real(&PARAMETERS, &mut self.params, vr, value) {
+        // Parameters lie below the drive blocks: the inputs set on every step skip the table.
+        if vr < FIRST_BLOCK_VR {
+            let before = parameter::get_real(&PARAMETERS, &self.params, vr);
+            if !parameter::set_real(&PARAMETERS, &mut self.params, vr, value) {
+                return Err(ModelError::UnknownReference { kind: "Real", vr });
+            }
             if before != parameter::get_real(&PARAMETERS, &self.params, vr) {
                 self.parameter_changed();
             }

@@ -53,6 +53,9 @@ pub(crate) const VR_REACTION_FROM_INPUT: u32 = 66;
 pub const fn drive_vr(k: usize) -> u32 {
     100 * (k as u32 + 1)
 }
+/// The first value reference of the drive blocks, `drive_vr(0)`: every parameter lies below it
+/// (the model's getters and setters try the parameter table only there).
+pub(crate) const FIRST_BLOCK_VR: u32 = drive_vr(0);
 /// Inputs of each drive block (`drive[k].<name>`, at `drive_vr(k) + i`): the five mesh loads of
 /// a GearTransmission, then the air-gap torque of an external motor model.
 pub(crate) const IN_NAMES: [&str; 6] = [
@@ -333,4 +336,17 @@ pub fn variables() -> Vec<Variable> {
         });
     }
     vars
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_parameter_lies_below_the_drive_blocks() {
+        // The getters and setters read the parameter table only below FIRST_BLOCK_VR.
+        for p in super::super::parameters::PARAMETERS.iter() {
+            assert!(p.vr < FIRST_BLOCK_VR, "{} has value reference {}", p.name, p.vr);
+        }
+    }
 }
