@@ -11,6 +11,8 @@
 //!   master that re-expands that polynomial about the step's start recovers the sub-step values
 //!   exactly (to rounding).
 
+use std::cell::RefCell;
+
 use serde::{Deserialize, Serialize};
 
 /// `x0 + sum_{k>=1} d[k-1] tau^k / k!`.
@@ -96,12 +98,32 @@ impl InputDerivatives {
 }
 
 /// A model's outputs at the internal sub-steps of the last communication step.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
 pub struct SubstepHistory {
     /// Sub-step times (s), increasing; the last is the current time.
     times: Vec<f64>,
     /// `values[i]`: the outputs at `times[i]`.
     values: Vec<Vec<f64>>,
+    /// The interpolating polynomials of the recorded points, per output column, computed at the
+    /// first derivative asked of the column (a master asks every order of every output once a
+    /// step); forgotten whenever a point is recorded. Not part of the state: a restored copy
+    /// computes them again, to the same bits.
+    #[serde(skip)]
+    polynomials: RefCell<Polynomials>,
+}
+
+/// [`SubstepHistory`]'s cache: for `max_degree`, the monomial coefficients of each column.
+#[derive(Debug, Clone, Default)]
+struct Polynomials {
+    max_degree: usize,
+    columns: Vec<Option<[f64; MAX_NODES]>>,
+}
+
+/// The recorded points only (the cache of polynomials derives from them).
+impl PartialEq for SubstepHistory {
+    fn eq(&self, other: &Self) -> bool {
+        self.times == other.times && self.values == other.values
+    }
 }
 
 impl SubstepHistory {
@@ -112,6 +134,7 @@ impl SubstepHistory {
     }
 
     fn push_into_cleared(&mut self, t: f64, outputs: &[f64]) {
+        self.polynomials.get_mut().columns.fill(None);
         let i = self.times.len();
         self.times.push(t);
         if self.values.len() <= i {
@@ -150,20 +173,30 @@ impl SubstepHistory {
         if order > degree {
             return 0.0;
         }
-        // Indices of the interpolation nodes: evenly spread, both ends included.
         let last = points - 1;
         let t_end = self.times[last];
         let scale = (t_end - self.times[0]).abs().max(f64::MIN_POSITIVE);
-        let mut s = [0.0; MAX_NODES];
-        let mut y = [0.0; MAX_NODES];
-        let nodes = (degree + 1).min(MAX_NODES);
-        for (j, (sj, yj)) in s.iter_mut().zip(y.iter_mut()).take(nodes).enumerate() {
-            let i = (j * last + (nodes - 1) / 2) / (nodes - 1);
-            let i = if j == nodes - 1 { last } else { i };
-            *sj = (self.times[i] - t_end) / scale;
-            *yj = self.values[i][column];
+        let mut cache = self.polynomials.borrow_mut();
+        if cache.max_degree != max_degree {
+            cache.max_degree = max_degree;
+            cache.columns.fill(None);
         }
-        let c = monomial_coefficients(&s[..nodes], &y[..nodes]);
+        if cache.columns.len() <= column {
+            cache.columns.resize(column + 1, None);
+        }
+        let c = *cache.columns[column].get_or_insert_with(|| {
+            // Indices of the interpolation nodes: evenly spread, both ends included.
+            let mut s = [0.0; MAX_NODES];
+            let mut y = [0.0; MAX_NODES];
+            let nodes = (degree + 1).min(MAX_NODES);
+            for (j, (sj, yj)) in s.iter_mut().zip(y.iter_mut()).take(nodes).enumerate() {
+                let i = (j * last + (nodes - 1) / 2) / (nodes - 1);
+                let i = if j == nodes - 1 { last } else { i };
+                *sj = (self.times[i] - t_end) / scale;
+                *yj = self.values[i][column];
+            }
+            monomial_coefficients(&s[..nodes], &y[..nodes])
+        });
         // p(s) = sum c_k s^k with s = (t - t_end) / scale: p^(k)(t_end) = k! c_k / scale^k.
         let mut factorial = 1.0;
         for k in 1..=order {
@@ -251,6 +284,34 @@ mod tests {
         let slope = (p(t1) - p(t0)) / (t1 - t0);
         assert!((h.derivative(0, 1, 1) - slope).abs() < 1e-6 * slope.abs());
         assert_eq!(h.derivative(0, 2, 1), 0.0);
+    }
+
+    #[test]
+    fn a_new_point_replaces_the_polynomial_asked_before() {
+        // The derivatives of the cached polynomial must not survive a new point: after the push
+        // they are those of a history recorded in one go.
+        let f = |t: f64| (3.0 * t).sin();
+        let ts = [0.0, 0.1, 0.2, 0.3];
+        let mut grown = SubstepHistory::default();
+        grown.start(ts[0], &[f(ts[0]), 1.0]);
+        for &t in &ts[1..3] {
+            grown.push(t, &[f(t), 1.0]);
+        }
+        let before = grown.derivative(0, 1, 8);
+        grown.push(ts[3], &[f(ts[3]), 1.0]);
+        let mut fresh = SubstepHistory::default();
+        fresh.start(ts[0], &[f(ts[0]), 1.0]);
+        for &t in &ts[1..] {
+            fresh.push(t, &[f(t), 1.0]);
+        }
+        for order in 1..=3 {
+            assert_eq!(
+                grown.derivative(0, order, 8).to_bits(),
+                fresh.derivative(0, order, 8).to_bits()
+            );
+        }
+        assert_ne!(before, grown.derivative(0, 1, 8));
+        assert_eq!(grown, fresh);
     }
 
     #[test]

@@ -131,36 +131,54 @@ unsafe fn host_str(p: fmi2String) -> Option<String> {
     Some(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
 }
 
-/// Find the variable `vr` and check its type.
+/// Find the variable `vr` and check its type (inlined into every getter and setter: it runs once
+/// per value reference of every call; the messages are built out of line).
+#[inline]
 fn variable<M: FmuModel>(
     inst: &Instance<M>,
     vr: fmi2ValueReference,
     kind: VarType,
 ) -> Result<&ResolvedVariable, String> {
-    let i = inst
-        .lookup
-        .find(vr)
-        .ok_or_else(|| format!("unknown value reference {vr}"))?;
+    let Some(i) = inst.lookup.find(vr) else {
+        return Err(unknown_reference(vr));
+    };
     let v = &inst.vars[i];
     // Enumerations travel through the Integer functions (FMI 2.0.5 section 2.1.7).
     let integer_like = kind == VarType::Integer && v.var.class.var_type == VarType::Enumeration;
     if v.var.class.var_type != kind && !integer_like {
-        return Err(format!(
-            "variable {} (value reference {vr}) is {}, not {}",
-            v.var.name,
-            v.var.class.var_type.name(),
-            kind.name()
-        ));
+        return Err(wrong_type(&v.var, kind));
     }
     Ok(v)
 }
 
-/// Check that `vr` of type `kind` may be set now.
-fn settable<M: FmuModel>(inst: &Instance<M>, vr: u32, kind: VarType) -> Result<(), String> {
+#[cold]
+#[inline(never)]
+fn unknown_reference(vr: fmi2ValueReference) -> String {
+    format!("unknown value reference {vr}")
+}
+
+#[cold]
+#[inline(never)]
+fn wrong_type(v: &Variable, kind: VarType) -> String {
+    format!(
+        "variable {} (value reference {}) is {}, not {}",
+        v.name,
+        v.vr,
+        v.class.var_type.name(),
+        kind.name()
+    )
+}
+
+/// Check that `vr` of type `kind` may be set now; the variable.
+fn settable<M: FmuModel>(
+    inst: &Instance<M>,
+    vr: u32,
+    kind: VarType,
+) -> Result<&Variable, String> {
     let v = &variable(inst, vr, kind)?.var;
     let initializing = matches!(inst.phase, Phase::Instantiated | Phase::InitializationMode);
     if v.settable(initializing) {
-        Ok(())
+        Ok(v)
     } else {
         Err(format!(
             "variable {} ({} {}) cannot be set in state {}",
@@ -503,8 +521,7 @@ unsafe fn set<M: FmuModel, T: Copy>(
             // SAFETY: `vr` and `value` point to `nvr` elements (module contract).
             let (vrs, vals) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
             for (&r, &v) in vrs.iter().zip(vals) {
-                settable(inst, r, kind)?;
-                if let Some(why) = refuse(&variable(inst, r, kind)?.var, v) {
+                if let Some(why) = refuse(settable(inst, r, kind)?, v) {
                     return Err(why);
                 }
             }
