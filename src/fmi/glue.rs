@@ -170,11 +170,7 @@ fn wrong_type(v: &Variable, kind: VarType) -> String {
 }
 
 /// Check that `vr` of type `kind` may be set now; the variable.
-fn settable<M: FmuModel>(
-    inst: &Instance<M>,
-    vr: u32,
-    kind: VarType,
-) -> Result<&Variable, String> {
+fn settable<M: FmuModel>(inst: &Instance<M>, vr: u32, kind: VarType) -> Result<&Variable, String> {
     let v = &variable(inst, vr, kind)?.var;
     let initializing = matches!(inst.phase, Phase::Instantiated | Phase::InitializationMode);
     if v.settable(initializing) {

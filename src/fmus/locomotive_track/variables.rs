@@ -346,7 +346,12 @@ mod tests {
     fn every_parameter_lies_below_the_drive_blocks() {
         // The getters and setters read the parameter table only below FIRST_BLOCK_VR.
         for p in super::super::parameters::PARAMETERS.iter() {
-            assert!(p.vr < FIRST_BLOCK_VR, "{} has value reference {}", p.name, p.vr);
+            assert!(
+                p.vr < FIRST_BLOCK_VR,
+                "{} has value reference {}",
+                p.name,
+                p.vr
+            );
         }
     }
 }
