@@ -1,5 +1,6 @@
 // Shared by the FMU crates' C tests (`#[path = "../../c_program_support.rs"] mod ...;`): builds
-// the crate's tests/c_program.c against the crate's cbindgen header and fmpy's fmi2Functions.h
+// the crate's tests/c_program.c against fmu/include/locogear_fmi2.h (the cbindgen header that
+// tools/build-fmus checks against src/fmi/exports.rs) and fmpy's fmi2Functions.h
 // (a conflicting declaration fails the build), links the crate's shared library, runs it and
 // returns the numbers it prints on stdout.
 
@@ -45,11 +46,11 @@ fn library_dir(name: &str) -> PathBuf {
 }
 
 /// Compiles `<manifest_dir>/tests/c_program.c` with `-D<guid_macro>="<guid>"` and the header in
-/// `out_dir`, links `lib<library>.so`, runs it, and returns the numbers of its whitespace-separated stdout with
+/// `include_dir`, links `lib<library>.so`, runs it, and returns the numbers of its whitespace-separated stdout with
 /// its stderr (where the logger callback prints).
 pub fn build_and_run(
     manifest_dir: &str,
-    out_dir: &str,
+    include_dir: &str,
     library: &str,
     guid_macro: &str,
     guid: &str,
@@ -57,7 +58,7 @@ pub fn build_and_run(
     let dir = tempfile::tempdir().unwrap();
     let exe = dir.path().join("c_program");
     let lib_dir = library_dir(library);
-    let include = Path::new(out_dir);
+    let include = Path::new(include_dir);
     assert!(include.join("locogear_fmi2.h").is_file());
     let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
     let build = Command::new(&cc)

@@ -25,8 +25,14 @@
 //! - [`fmi2_schema`]: the FMI 2.0 vocabulary (causality, variability, initial, base types,
 //!   values and the legal combinations) that the exporter and the importer share.
 //! - [`plot`]: PNG line plots shared by the commands.
+//!
+//! Feature `tools` (on by default) adds everything beside the physics and the FMI export layer:
+//! [`master`], [`cosim`], [`study`], [`measurement`], [`plot`], the FMU packaging and
+//! modelDescription writing in [`fmi`], [`fmus::all`] and the CLI. The FMU crates build the
+//! library without it (docs/architecture.md section 1).
 
 pub mod contact;
+#[cfg(feature = "tools")]
 pub mod cosim;
 pub mod drive;
 pub mod error;
@@ -38,12 +44,16 @@ pub mod fmus;
 pub mod gear;
 pub mod integrate;
 pub mod irregularity;
+#[cfg(feature = "tools")]
 pub mod master;
+#[cfg(feature = "tools")]
 pub mod measurement;
 pub mod motor;
+#[cfg(feature = "tools")]
 pub mod plot;
 pub mod signal;
 pub mod simulate;
+#[cfg(feature = "tools")]
 pub mod study;
 pub mod track;
 pub mod vehicle;

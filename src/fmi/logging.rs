@@ -52,6 +52,7 @@ impl Category {
     }
 
     /// Description in LogCategories.
+    #[cfg(feature = "tools")]
     pub(crate) fn description(self) -> &'static str {
         match self {
             Category::Error => "Why a call returned fmi2Error (always logged)",

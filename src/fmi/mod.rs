@@ -24,6 +24,7 @@
 //! inputs and outputs and over-long communication steps are refused ([`limits`]).
 
 pub mod derivatives;
+#[cfg(feature = "tools")]
 pub mod documentation;
 pub mod ffi;
 pub mod glue;
@@ -32,9 +33,12 @@ pub mod instance;
 pub mod limits;
 pub mod logging;
 pub mod model;
+#[cfg(feature = "tools")]
 pub mod model_description;
+#[cfg(feature = "tools")]
 pub mod package;
 pub mod parameter;
+#[cfg(feature = "tools")]
 pub mod registry;
 pub mod serialize;
 pub mod state_machine;

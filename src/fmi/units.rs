@@ -8,6 +8,7 @@
 //! means dimensionless.
 
 /// SI exponents and scale of one unit.
+#[cfg(feature = "tools")]
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub(crate) struct BaseUnit {
     /// Exponent of kg.
@@ -30,6 +31,7 @@ pub(crate) struct BaseUnit {
     pub factor: f64,
 }
 
+#[cfg(feature = "tools")]
 impl BaseUnit {
     fn one() -> Self {
         Self {
@@ -53,6 +55,7 @@ impl BaseUnit {
     }
 }
 
+#[cfg(feature = "tools")]
 fn symbol(sym: &str) -> Option<BaseUnit> {
     let u = |kg, m, s| BaseUnit {
         kg,
@@ -96,6 +99,7 @@ fn symbol(sym: &str) -> Option<BaseUnit> {
     })
 }
 
+#[cfg(feature = "tools")]
 fn factor(text: &str) -> Option<(BaseUnit, i32)> {
     let split = text
         .find(|c: char| c.is_ascii_digit() || c == '-')
@@ -106,6 +110,7 @@ fn factor(text: &str) -> Option<(BaseUnit, i32)> {
 }
 
 /// SI exponents of `unit`, or `None` when it uses an unknown symbol.
+#[cfg(feature = "tools")]
 pub(crate) fn base_unit(unit: &str) -> Option<BaseUnit> {
     if unit == "1" {
         return Some(BaseUnit::one());

@@ -275,6 +275,7 @@ impl Variable {
 
     /// Whether it belongs to ModelStructure/InitialUnknowns (outputs with initial approx or
     /// calculated, and calculated parameters).
+    #[cfg(feature = "tools")]
     pub(crate) fn is_initial_unknown(&self) -> bool {
         (self.class.causality == Causality::Output
             && matches!(

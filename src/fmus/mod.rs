@@ -21,7 +21,9 @@ pub mod locomotive_track;
 pub mod oscillator;
 pub mod traction_motor;
 
+#[cfg(feature = "tools")]
 use crate::fmi::FmuModel;
+#[cfg(feature = "tools")]
 use crate::fmi::registry::{RegisteredModel, entry};
 
 /// Internal integration step the FMUs default to: the locomotive solver's reference step, so
@@ -31,6 +33,7 @@ use crate::fmi::registry::{RegisteredModel, entry};
 pub(crate) const DEFAULT_INTERNAL_STEP_S: f64 = crate::simulate::scenario::REFERENCE_STEP_S;
 
 /// One FMU of locogear: its model's generators and the cargo package that builds its binary.
+#[cfg(feature = "tools")]
 #[derive(Clone, Copy)]
 pub struct Fmu {
     /// The model's generators (identifier, modelDescription, documentation, GUID).
@@ -39,6 +42,7 @@ pub struct Fmu {
     pub cargo_package: &'static str,
 }
 
+#[cfg(feature = "tools")]
 impl Fmu {
     /// The entry of model `M` built by `cargo_package`.
     pub fn of<M: FmuModel>(cargo_package: &'static str) -> Self {
@@ -60,6 +64,7 @@ impl Fmu {
 }
 
 /// Every FMU of locogear, one line each (in build order).
+#[cfg(feature = "tools")]
 pub fn all() -> Vec<Fmu> {
     vec![
         Fmu::of::<oscillator::Model>("oscillator-fmu"),
@@ -70,6 +75,7 @@ pub fn all() -> Vec<Fmu> {
 }
 
 /// The FMU with model identifier `id`.
+#[cfg(feature = "tools")]
 pub fn find(id: &str) -> Option<Fmu> {
     all().into_iter().find(|f| f.id() == id)
 }

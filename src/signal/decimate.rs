@@ -174,6 +174,7 @@ impl Decimator {
     }
 
     /// The decimation factor `M`.
+    #[cfg(feature = "tools")]
     pub(crate) fn factor(&self) -> usize {
         self.factor
     }

@@ -312,6 +312,7 @@ impl<S: ChannelSink> ChannelSink for SelectedChannels<S> {
 
 impl Channels {
     /// Only the channels `columns` (indices, e.g. from [`select_channels`]), in that order.
+    #[cfg(feature = "tools")]
     pub(crate) fn select(&self, columns: &[usize]) -> Channels {
         Channels {
             names: columns.iter().map(|&c| self.names[c].clone()).collect(),

@@ -8,8 +8,8 @@ target/release/locogear (tools/build-fmus, which tools/test runs first).
   drive the same deterministic FMU code with the same inputs at the same communication points, so
   the only admissible difference is none at all; 1e-9 relative is the issue's bound.
 - fmpy as the master: fmpy's simulate_ssp runs the same .ssp; it starts every connection at zero
-  and exchanges after all steps (Jacobi), so past the start transient the main channels must agree
-  with locogear's Jacobi master at the same step (issue 5: within 5 % RMS).
+  and exchanges after all steps (Jacobi with zero-order hold), which is `locogear cosim --algorithm
+  jacobi --initial-inputs zero`: the main channels must agree point by point (issue 12: e < 1e-5).
 """
 
 import csv
@@ -51,10 +51,11 @@ def read_csv(path):
     return {name: data[:, i] for i, name in enumerate(header)}
 
 
-def run_master(out, stop, step, algorithm="jacobi"):
+def run_master(out, stop, step, algorithm="jacobi", initial_inputs="exchanged"):
     io = out / "io"
     args = [str(LOCOGEAR), "cosim", "--ssp", str(SSP), "--stop", repr(stop), "--step", repr(step)]
     args += ["--algorithm", algorithm, "--crack-depth", repr(CRACK_MM)]
+    args += ["--initial-inputs", initial_inputs]
     args += ["--sample-rate", repr(1.0 / step), "--out", str(out), "--record-fmu-io", str(io)]
     subprocess.run(args, check=True, capture_output=True)
     return io
@@ -175,8 +176,13 @@ def cracked_parameter_set(path):
 
 
 def test_fmpy_simulate_ssp_agrees_with_the_jacobi_master(built, tmp_path):
+    # The packaged .ssp run by fmpy's simulate_ssp with only its own parameter bindings (and drive
+    # 1's crack of the master run) against `locogear cosim --algorithm jacobi --initial-inputs
+    # zero`, the master's form of simulate_ssp's start (every connection 0 for the first step, no
+    # exchange in Initialization Mode): the same system, so point by point the same signals
+    # (issue 12: within 1e-5 RMS; both drive the same FMU code, so only rounding may differ).
     stop, step = 0.5, 2e-5
-    run_master(tmp_path / "master", stop, step)
+    run_master(tmp_path / "master", stop, step, initial_inputs="zero")
     master = read_csv(tmp_path / "master" / "responses.csv")
     observed = ssp_with_observed_outputs(tmp_path, MAIN)
     parameters = cracked_parameter_set(observed)
@@ -190,26 +196,19 @@ def test_fmpy_simulate_ssp_agrees_with_the_jacobi_master(built, tmp_path):
         "motor[1].acc_z": "LocomotiveTrack.motor[1].acc_z",
         "drive[1].mesh_force": "drive1.mesh_force",
     }
-    # Over the last half, on the samples both runs share; e = rms(fmpy - locogear) / rms(locogear)
-    # is printed beside the RMS difference (issues 12 and 17).
     keys_fmpy = np.round(t_fmpy / step).astype(np.int64)
     keys_master = np.round(master["time"] / step).astype(np.int64)
     common, i_fmpy, i_master = np.intersect1d(keys_fmpy, keys_master, return_indices=True)
-    late = common * step >= stop / 2
-    assert late.sum() > 0.4 * stop / step, "the two runs share too few samples"
+    assert len(common) > 0.9 * stop / step, "the two runs share too few samples"
     for name, path in channels.items():
         assert np.all(np.isfinite(result[path])), f"{path} not finite under fmpy"
-        a = result[path][i_fmpy[late]]
-        b = master[name][i_master[late]]
+        a = result[path][i_fmpy]
+        b = master[name][i_master]
         rms_a, rms_b = np.sqrt(np.mean(a**2)), np.sqrt(np.mean(b**2))
         rel = abs(rms_a - rms_b) / rms_b
         e = np.sqrt(np.mean((a - b) ** 2)) / rms_b
         print(f"{name}: RMS fmpy {rms_a:.6g}, locogear {rms_b:.6g}, RMS difference {rel:.3e}, e {e:.3e}")
-        # The RMS values agree to about 2e-5; point by point the two differ by e of about 1.8 %
-        # because simulate_ssp starts every connection at 0 and exchanges nothing in
-        # Initialization Mode (docs/cosimulation.md; the next test shows that this start is the
-        # whole difference), so only the RMS is asserted here.
-        assert rel < 0.05, f"{name}: fmpy and locogear RMS differ by {rel:.3%}"
+        assert e < 1e-5, f"{name}: fmpy simulate_ssp and locogear differ point by point by e = {e:.3e}"
 
 
 def fmpy_jacobi_with_initial_exchange(ssp, stop, step, parameters):

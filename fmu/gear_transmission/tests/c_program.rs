@@ -1,5 +1,5 @@
-//! Compiles tests/c_program.c against the cbindgen header of this crate and the fmi2Functions.h
-//! shipped with fmpy, links the GearTransmission shared library, runs a short simulation from C and
+//! Compiles tests/c_program.c against fmu/include/locogear_fmi2.h (the cbindgen header) and the
+//! fmi2Functions.h shipped with fmpy, links the GearTransmission shared library, runs a short simulation from C and
 //! checks a physical result: in steady rolling the mesh transmits the motor torque.
 
 #[path = "../../c_program_support.rs"]
@@ -13,7 +13,7 @@ use locogear::gear::{GearPairParams, PairGeometry};
 fn a_c_program_with_both_headers_runs_the_fmu() {
     let (fields, stderr) = c_program_support::build_and_run(
         env!("CARGO_MANIFEST_DIR"),
-        env!("OUT_DIR"),
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../include"),
         "gear_transmission_fmu",
         "GEAR_TRANSMISSION_GUID",
         &guid::<GearTransmission>(),

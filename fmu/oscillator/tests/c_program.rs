@@ -1,5 +1,5 @@
-//! Compiles tests/c_program.c against the cbindgen header of this crate and the fmi2Functions.h
-//! shipped with fmpy, links the FMU's shared library, runs it, and checks the result against the
+//! Compiles tests/c_program.c against fmu/include/locogear_fmi2.h (the cbindgen header) and the
+//! fmi2Functions.h shipped with fmpy, links the FMU's shared library, runs it, and checks the result against the
 //! closed-form oscillator response.
 
 #[path = "../../c_program_support.rs"]
@@ -28,7 +28,7 @@ fn closed_form(m: f64, k: f64, c: f64, f0: f64, x0: f64, t: f64) -> (f64, f64) {
 fn a_c_program_with_both_headers_runs_the_fmu() {
     let (fields, stderr) = c_program_support::build_and_run(
         env!("CARGO_MANIFEST_DIR"),
-        env!("OUT_DIR"),
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../include"),
         "oscillator_fmu",
         "OSCILLATOR_GUID",
         &guid::<Oscillator>(),

@@ -264,6 +264,7 @@ pub(crate) static CRACK_PROFILE_TYPE: EnumerationType = EnumerationType {
 
 /// FMU name, SI value and unit of Real parameter `vr` for a value in the library's unit (the
 /// start value a master writes for it); `vr` is one of the Real `VR_*` parameters.
+#[cfg(feature = "tools")]
 pub(crate) fn fmu_start(vr: u32, library_value: f64) -> (&'static str, f64, &'static str) {
     (
         parameter_name(vr),
