@@ -142,7 +142,8 @@ pub struct Decimator {
     factor: usize,
     taps: Vec<f64>,
     width: usize,
-    /// The last `N` input rows, row `i` at slot `i mod N`.
+    /// The last `N` input rows, row `i` at slots `i mod N` and `i mod N + N` (a doubled ring of
+    /// `2 N` rows): the `N` rows an output needs are then always `N` contiguous rows, one pass.
     ring: Vec<f64>,
     /// Their times.
     times: Vec<f64>,
@@ -164,7 +165,7 @@ impl Decimator {
             factor,
             taps,
             width,
-            ring: vec![0.0; n * width],
+            ring: vec![0.0; 2 * n * width],
             times: vec![0.0; n],
             first: Vec::with_capacity(width),
             count: 0,
@@ -199,7 +200,10 @@ impl Decimator {
         }
         let n = self.taps.len() as u64;
         let slot = (self.count % n) as usize;
-        self.ring[slot * self.width..(slot + 1) * self.width].copy_from_slice(row);
+        let w = self.width;
+        self.ring[slot * w..(slot + 1) * w].copy_from_slice(row);
+        let twin = slot + n as usize;
+        self.ring[twin * w..(twin + 1) * w].copy_from_slice(row);
         self.times[slot] = t_s;
         if self.count == 0 {
             self.first.clear();
@@ -234,18 +238,29 @@ impl Decimator {
         let (m, d) = (self.factor as u64, self.delay() as i64);
         let centre = (self.next_out * m) as i64;
         let w = self.width;
-        self.acc.iter_mut().for_each(|a| *a = 0.0);
         let inside = centre - d >= 0 && centre + d <= last as i64;
         if inside {
-            for (j, &h) in self.taps.iter().enumerate() {
-                // Tap j multiplies x[centre + D - j].
-                let i = (centre + d - j as i64) as u64;
-                let s = (i % n) as usize;
-                for (a, x) in self.acc.iter_mut().zip(&self.ring[s * w..(s + 1) * w]) {
-                    *a += h * x;
-                }
+            // Rows centre - D ..= centre + D, oldest first, contiguous in the doubled ring. The
+            // taps are symmetric (h[j] = h[N - 1 - j]), so rows j and N - 1 - j are added before
+            // their one multiplication.
+            let nn = n as usize;
+            let start = ((centre - d) as u64 % n) as usize;
+            let window = &self.ring[start * w..(start + nn) * w];
+            let half = nn / 2;
+            let (h_mid, taps) = (self.taps[half], &self.taps[..half]);
+            // Blocks of 8 channels whose sums stay in registers over all the taps, then the
+            // remaining channels one by one.
+            let mut c0 = 0;
+            while c0 + 8 <= w {
+                let block = symmetric_block::<8>(window, w, c0, taps, h_mid);
+                self.acc[c0..c0 + 8].copy_from_slice(&block);
+                c0 += 8;
+            }
+            for c in c0..w {
+                self.acc[c] = symmetric_block::<1>(window, w, c, taps, h_mid)[0];
             }
         } else {
+            self.acc.iter_mut().for_each(|a| *a = 0.0);
             let last_i = last as i64;
             let last_slot = (last % n) as usize;
             for (j, &h) in self.taps.iter().enumerate() {
@@ -266,6 +281,34 @@ impl Decimator {
         self.next_out += 1;
         emit(t, &self.acc)
     }
+}
+
+/// Channels `c0 .. c0 + B` of one output of the symmetric filter over the `N = 2 H + 1` rows of
+/// `window` (`width` channels each, oldest first): `h_mid x[H] + sum_{j < H} h[j] (x[j] +
+/// x[N - 1 - j])` with `taps = h[..H]`.
+fn symmetric_block<const B: usize>(
+    window: &[f64],
+    width: usize,
+    c0: usize,
+    taps: &[f64],
+    h_mid: f64,
+) -> [f64; B] {
+    let half = taps.len();
+    let row = |i: usize| -> &[f64; B] {
+        let at = i * width + c0;
+        window[at..at + B].try_into().expect("B channels")
+    };
+    let mut acc = [0.0; B];
+    for (a, x) in acc.iter_mut().zip(row(half)) {
+        *a = h_mid * x;
+    }
+    for (j, &h) in taps.iter().enumerate() {
+        let (p, q) = (row(j), row(2 * half - j));
+        for b in 0..B {
+            acc[b] += h * (p[b] + q[b]);
+        }
+    }
+    acc
 }
 
 /// The extended record at index `i` as `sign x[j] + c_first x[0] + c_last x[last]` with

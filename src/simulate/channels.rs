@@ -171,19 +171,62 @@ impl<W: std::io::Write> ChannelSink for CsvChannelWriter<W> {
 /// digits, the point and a three-digit exponent (`-1.2345678901234567e-308`).
 pub const MAX_NUMBER_CHARS: usize = 24;
 
-/// Appends `x` as the shortest text that parses back to exactly `x` (Rust's `Display` and
-/// `LowerExp` of `f64` both print the shortest round-trip digits): positional for
+/// Appends `x` as the shortest text that parses back to exactly `x`: positional for
 /// `1e-4 <= |x| < 1e15` and zero, scientific otherwise, so that `5.88e-15` is
 /// `5.8831272400917125e-15`, not `0.0000000000000058831272400917125`. At most
-/// [`MAX_NUMBER_CHARS`] characters.
+/// [`MAX_NUMBER_CHARS`] characters. The text is that of Rust's `Display` (positional) and
+/// `LowerExp` (scientific) of `f64`; the shortest digits come from Ryu (the `ryu` crate, Adams,
+/// "Ryu: fast float-to-string conversion", PLDI 2018), several times faster than `core::fmt`,
+/// whose layout (`1.0`, `0.00001`, `1e16`) is rewritten here to the one above without
+/// allocating.
 pub fn push_number(out: &mut String, x: f64) {
-    use std::fmt::Write;
-    let a = x.abs();
-    // Writing into a String cannot fail.
-    if a == 0.0 || (1e-4..1e15).contains(&a) || !a.is_finite() {
+    if !x.is_finite() {
+        use std::fmt::Write;
+        // Writing into a String cannot fail.
         let _ = write!(out, "{x}");
+        return;
+    }
+    let mut buffer = ryu::Buffer::new();
+    let text = buffer.format_finite(x);
+    let a = x.abs();
+    if a == 0.0 || (1e-4..1e15).contains(&a) {
+        // Ryu writes these positionally too, integers with a trailing `.0` that Display omits.
+        out.push_str(text.strip_suffix(".0").unwrap_or(text));
+    } else if text.contains('e') {
+        // Ryu's scientific form is LowerExp's (`1e-7`, `1.5e20`, `-2.5e-300`).
+        out.push_str(text);
     } else {
-        let _ = write!(out, "{x:e}");
+        // 1e-5 <= |x| < 1e-4 and 1e15 <= |x| < 1e16, which Ryu writes positionally
+        // (`0.0000123`, `1234567890123456.0`): the significant digits and the exponent.
+        let (sign, body) = match text.strip_prefix('-') {
+            Some(body) => ("-", body),
+            None => ("", text),
+        };
+        let point = body.find('.').unwrap_or(body.len());
+        let digits = body.bytes().filter(|&c| c != b'.');
+        let leading_zeros = digits.clone().take_while(|&c| c == b'0').count();
+        let exponent = point as i32 - 1 - leading_zeros as i32;
+        let mut significant = [0u8; 17];
+        let mut len = 0;
+        for c in digits.skip(leading_zeros) {
+            if len < significant.len() {
+                significant[len] = c;
+                len += 1;
+            }
+        }
+        while len > 1 && significant[len - 1] == b'0' {
+            len -= 1;
+        }
+        out.push_str(sign);
+        out.push(significant[0] as char);
+        if len > 1 {
+            out.push('.');
+            for &c in &significant[1..len] {
+                out.push(c as char);
+            }
+        }
+        use std::fmt::Write;
+        let _ = write!(out, "e{exponent}");
     }
 }
 
@@ -369,6 +412,17 @@ pub(crate) fn sample_row<T: TrackModel, K: MeshStiffness>(
 mod tests {
     use super::*;
 
+    /// The layout of [`push_number`] from core::fmt's shortest digits (the implementation before
+    /// Ryu, an independent formatter).
+    fn std_text(x: f64) -> String {
+        let a = x.abs();
+        if a == 0.0 || (1e-4..1e15).contains(&a) || !a.is_finite() {
+            format!("{x}")
+        } else {
+            format!("{x:e}")
+        }
+    }
+
     #[test]
     fn numbers_are_written_as_their_shortest_round_trip_text() {
         // The value of issue 14, and edge cases of the positional / scientific switch.
@@ -395,6 +449,7 @@ mod tests {
             let sign = if state & 1 == 0 { 1.0 } else { -1.0 };
             let x = sign * (1.0 + mantissa) * 10f64.powi(exponent);
             let text = number_text(x);
+            assert_eq!(text, std_text(x), "Ryu against core::fmt");
             assert_eq!(
                 text.parse::<f64>().unwrap().to_bits(),
                 x.to_bits(),
@@ -403,7 +458,26 @@ mod tests {
             longest = longest.max(text.len());
         }
         assert!(longest <= MAX_NUMBER_CHARS, "{longest}");
+        // Where Ryu's own layout differs from core::fmt's (integers, 1e-5..1e-4, 1e15..1e16).
+        for x in [
+            1.0,
+            -3.0,
+            1e14,
+            123_456.0,
+            1e-5,
+            -1.25e-5,
+            9.999_999_999_999_999e-5,
+            1e15,
+            -1.234_567_890_123_456_7e15,
+            9.999_999_999_999_998e15,
+            1e16,
+            2.5e16,
+            -0.0,
+        ] {
+            assert_eq!(number_text(x), std_text(x), "{x:e}");
+        }
         for x in [f64::MIN_POSITIVE, -f64::MAX, 5e-324, 1.0 / 3.0] {
+            assert_eq!(number_text(x), std_text(x), "{x:e}");
             let text = number_text(x);
             assert_eq!(text.parse::<f64>().unwrap(), x);
             assert!(text.len() <= MAX_NUMBER_CHARS, "{text}");
