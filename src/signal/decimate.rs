@@ -142,9 +142,16 @@ pub struct Decimator {
     factor: usize,
     taps: Vec<f64>,
     width: usize,
-    /// The last `N` input rows, row `i` at slots `i mod N` and `i mod N + N` (a doubled ring of
-    /// `2 N` rows): the `N` rows an output needs are then always `N` contiguous rows, one pass.
+    /// The last `N` input rows, row `i` at slot `i mod N` (for the outputs near the ends).
     ring: Vec<f64>,
+    /// Running sums of the outputs whose window has started and not yet ended, output `k` at
+    /// slot `k mod K` (`K` slots of `width` channels): each input row is added, times its tap, to
+    /// every output it belongs to, so the filter's state stays a few `width`-rows (in cache)
+    /// instead of a pass over the `N` rows of the ring per output.
+    pending: Vec<f64>,
+    /// `K`, the number of slots of `pending`: `2 D / M + 2` (at most `2 D / M + 1` outputs are
+    /// open at a time).
+    slots: usize,
     /// Their times.
     times: Vec<f64>,
     /// Input row 0 (the centre of the reflection at the start).
@@ -161,11 +168,14 @@ impl Decimator {
     pub fn new(factor: usize, width: usize) -> Result<Self, InputError> {
         let taps = design_taps(factor)?;
         let n = taps.len();
+        let slots = (n - 1) / factor + 2;
         Ok(Self {
             factor,
             taps,
             width,
-            ring: vec![0.0; 2 * n * width],
+            ring: vec![0.0; n * width],
+            pending: vec![0.0; slots * width],
+            slots,
             times: vec![0.0; n],
             first: Vec::with_capacity(width),
             count: 0,
@@ -202,8 +212,6 @@ impl Decimator {
         let slot = (self.count % n) as usize;
         let w = self.width;
         self.ring[slot * w..(slot + 1) * w].copy_from_slice(row);
-        let twin = slot + n as usize;
-        self.ring[twin * w..(twin + 1) * w].copy_from_slice(row);
         self.times[slot] = t_s;
         if self.count == 0 {
             self.first.clear();
@@ -212,6 +220,27 @@ impl Decimator {
         let newest = self.count;
         self.count += 1;
         let (m, d) = (self.factor as u64, self.delay() as u64);
+        // Row i enters outputs k with |k M - i| <= D whose window starts at or after row 0
+        // (k M >= D; the earlier ones reflect about row 0 and are computed from the ring), with
+        // tap h[k M + D - i]; the first row of a window (tap N - 1) starts its sum.
+        let k_lo = newest.saturating_sub(d).div_ceil(m).max(d.div_ceil(m));
+        let k_hi = (newest + d) / m;
+        let mut s = (k_lo % self.slots as u64) as usize;
+        for k in k_lo..=k_hi {
+            let j = (k * m + d - newest) as usize;
+            let h = self.taps[j];
+            let sum = &mut self.pending[s * w..(s + 1) * w];
+            if j + 1 == self.taps.len() {
+                for (a, x) in sum.iter_mut().zip(row) {
+                    *a = h * x;
+                }
+            } else {
+                for (a, x) in sum.iter_mut().zip(row) {
+                    *a += h * x;
+                }
+            }
+            s = if s + 1 == self.slots { 0 } else { s + 1 };
+        }
         while self.next_out * m + d <= newest {
             self.emit_next(newest, false, emit)?;
         }
@@ -240,25 +269,9 @@ impl Decimator {
         let w = self.width;
         let inside = centre - d >= 0 && centre + d <= last as i64;
         if inside {
-            // Rows centre - D ..= centre + D, oldest first, contiguous in the doubled ring. The
-            // taps are symmetric (h[j] = h[N - 1 - j]), so rows j and N - 1 - j are added before
-            // their one multiplication.
-            let nn = n as usize;
-            let start = ((centre - d) as u64 % n) as usize;
-            let window = &self.ring[start * w..(start + nn) * w];
-            let half = nn / 2;
-            let (h_mid, taps) = (self.taps[half], &self.taps[..half]);
-            // Blocks of 8 channels whose sums stay in registers over all the taps, then the
-            // remaining channels one by one.
-            let mut c0 = 0;
-            while c0 + 8 <= w {
-                let block = symmetric_block::<8>(window, w, c0, taps, h_mid);
-                self.acc[c0..c0 + 8].copy_from_slice(&block);
-                c0 += 8;
-            }
-            for c in c0..w {
-                self.acc[c] = symmetric_block::<1>(window, w, c, taps, h_mid)[0];
-            }
+            // Summed row by row in push.
+            let s = (self.next_out % self.slots as u64) as usize;
+            self.acc.copy_from_slice(&self.pending[s * w..(s + 1) * w]);
         } else {
             self.acc.iter_mut().for_each(|a| *a = 0.0);
             let last_i = last as i64;
@@ -281,34 +294,6 @@ impl Decimator {
         self.next_out += 1;
         emit(t, &self.acc)
     }
-}
-
-/// Channels `c0 .. c0 + B` of one output of the symmetric filter over the `N = 2 H + 1` rows of
-/// `window` (`width` channels each, oldest first): `h_mid x[H] + sum_{j < H} h[j] (x[j] +
-/// x[N - 1 - j])` with `taps = h[..H]`.
-fn symmetric_block<const B: usize>(
-    window: &[f64],
-    width: usize,
-    c0: usize,
-    taps: &[f64],
-    h_mid: f64,
-) -> [f64; B] {
-    let half = taps.len();
-    let row = |i: usize| -> &[f64; B] {
-        let at = i * width + c0;
-        window[at..at + B].try_into().expect("B channels")
-    };
-    let mut acc = [0.0; B];
-    for (a, x) in acc.iter_mut().zip(row(half)) {
-        *a = h_mid * x;
-    }
-    for (j, &h) in taps.iter().enumerate() {
-        let (p, q) = (row(j), row(2 * half - j));
-        for b in 0..B {
-            acc[b] += h * (p[b] + q[b]);
-        }
-    }
-    acc
 }
 
 /// The extended record at index `i` as `sign x[j] + c_first x[0] + c_last x[last]` with
