@@ -1,7 +1,7 @@
 //! Anti-alias decimation of a multichannel stream by a whole factor `M` (docs/model.md section
 //! 11.5): a linear-phase FIR low-pass designed by the window method with a Kaiser window, applied
-//! only at the kept samples (the direct polyphase form), one input row at a time with constant
-//! memory.
+//! only at the kept samples (polyphase: each input row is added, times its tap, to the running
+//! sums of the outputs whose window holds it), one input row at a time with constant memory.
 //!
 //! Design (Kaiser, "Nonrecursive digital filter design using the I0-sinh window function", Proc.
 //! IEEE ISCAS 1974, 20-23; the formulas as in Oppenheim & Schafer, "Discrete-Time Signal

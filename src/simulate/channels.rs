@@ -423,6 +423,23 @@ mod tests {
         }
     }
 
+    /// [`number_text`] against core::fmt's [`std_text`]: the same layout and the same number of
+    /// digits (both shortest), each reading back to `x` bit for bit. The last digit may differ
+    /// where two shortest texts are equally near `x` (`1128227752583691.25` is `...6912e15` or
+    /// `...6913e15`): Ryu and core::fmt break that tie differently.
+    fn assert_same_shortest_text(x: f64) {
+        let (text, reference) = (number_text(x), std_text(x));
+        assert_eq!(text.len(), reference.len(), "{text} vs {reference}");
+        assert_eq!(
+            text.split_once('e').map(|p| p.1),
+            reference.split_once('e').map(|p| p.1)
+        );
+        assert_eq!(text.find('.'), reference.find('.'), "{text} vs {reference}");
+        for t in [&text, &reference] {
+            assert_eq!(t.parse::<f64>().unwrap().to_bits(), x.to_bits(), "{t}");
+        }
+    }
+
     #[test]
     fn numbers_are_written_as_their_shortest_round_trip_text() {
         // The value of issue 14, and edge cases of the positional / scientific switch.
@@ -449,7 +466,7 @@ mod tests {
             let sign = if state & 1 == 0 { 1.0 } else { -1.0 };
             let x = sign * (1.0 + mantissa) * 10f64.powi(exponent);
             let text = number_text(x);
-            assert_eq!(text, std_text(x), "Ryu against core::fmt");
+            assert_same_shortest_text(x);
             assert_eq!(
                 text.parse::<f64>().unwrap().to_bits(),
                 x.to_bits(),
