@@ -1,7 +1,7 @@
 //! Anti-alias decimation of a multichannel stream by a whole factor `M` (docs/model.md section
 //! 11.5): a linear-phase FIR low-pass designed by the window method with a Kaiser window, applied
-//! only at the kept samples (the direct polyphase form), one input row at a time with constant
-//! memory.
+//! only at the kept samples (polyphase: each input row is added, times its tap, to the running
+//! sums of the outputs whose window holds it), one input row at a time with constant memory.
 //!
 //! Design (Kaiser, "Nonrecursive digital filter design using the I0-sinh window function", Proc.
 //! IEEE ISCAS 1974, 20-23; the formulas as in Oppenheim & Schafer, "Discrete-Time Signal
@@ -142,8 +142,16 @@ pub struct Decimator {
     factor: usize,
     taps: Vec<f64>,
     width: usize,
-    /// The last `N` input rows, row `i` at slot `i mod N`.
+    /// The last `N` input rows, row `i` at slot `i mod N` (for the outputs near the ends).
     ring: Vec<f64>,
+    /// Running sums of the outputs whose window has started and not yet ended, output `k` at
+    /// slot `k mod K` (`K` slots of `width` channels): each input row is added, times its tap, to
+    /// every output it belongs to, so the filter's state stays a few `width`-rows (in cache)
+    /// instead of a pass over the `N` rows of the ring per output.
+    pending: Vec<f64>,
+    /// `K`, the number of slots of `pending`: `2 D / M + 2` (at most `2 D / M + 1` outputs are
+    /// open at a time).
+    slots: usize,
     /// Their times.
     times: Vec<f64>,
     /// Input row 0 (the centre of the reflection at the start).
@@ -160,11 +168,14 @@ impl Decimator {
     pub fn new(factor: usize, width: usize) -> Result<Self, InputError> {
         let taps = design_taps(factor)?;
         let n = taps.len();
+        let slots = (n - 1) / factor + 2;
         Ok(Self {
             factor,
             taps,
             width,
             ring: vec![0.0; n * width],
+            pending: vec![0.0; slots * width],
+            slots,
             times: vec![0.0; n],
             first: Vec::with_capacity(width),
             count: 0,
@@ -200,7 +211,8 @@ impl Decimator {
         }
         let n = self.taps.len() as u64;
         let slot = (self.count % n) as usize;
-        self.ring[slot * self.width..(slot + 1) * self.width].copy_from_slice(row);
+        let w = self.width;
+        self.ring[slot * w..(slot + 1) * w].copy_from_slice(row);
         self.times[slot] = t_s;
         if self.count == 0 {
             self.first.clear();
@@ -209,6 +221,27 @@ impl Decimator {
         let newest = self.count;
         self.count += 1;
         let (m, d) = (self.factor as u64, self.delay() as u64);
+        // Row i enters outputs k with |k M - i| <= D whose window starts at or after row 0
+        // (k M >= D; the earlier ones reflect about row 0 and are computed from the ring), with
+        // tap h[k M + D - i]; the first row of a window (tap N - 1) starts its sum.
+        let k_lo = newest.saturating_sub(d).div_ceil(m).max(d.div_ceil(m));
+        let k_hi = (newest + d) / m;
+        let mut s = (k_lo % self.slots as u64) as usize;
+        for k in k_lo..=k_hi {
+            let j = (k * m + d - newest) as usize;
+            let h = self.taps[j];
+            let sum = &mut self.pending[s * w..(s + 1) * w];
+            if j + 1 == self.taps.len() {
+                for (a, x) in sum.iter_mut().zip(row) {
+                    *a = h * x;
+                }
+            } else {
+                for (a, x) in sum.iter_mut().zip(row) {
+                    *a += h * x;
+                }
+            }
+            s = if s + 1 == self.slots { 0 } else { s + 1 };
+        }
         while self.next_out * m + d <= newest {
             self.emit_next(newest, false, emit)?;
         }
@@ -235,18 +268,13 @@ impl Decimator {
         let (m, d) = (self.factor as u64, self.delay() as i64);
         let centre = (self.next_out * m) as i64;
         let w = self.width;
-        self.acc.iter_mut().for_each(|a| *a = 0.0);
         let inside = centre - d >= 0 && centre + d <= last as i64;
         if inside {
-            for (j, &h) in self.taps.iter().enumerate() {
-                // Tap j multiplies x[centre + D - j].
-                let i = (centre + d - j as i64) as u64;
-                let s = (i % n) as usize;
-                for (a, x) in self.acc.iter_mut().zip(&self.ring[s * w..(s + 1) * w]) {
-                    *a += h * x;
-                }
-            }
+            // Summed row by row in push.
+            let s = (self.next_out % self.slots as u64) as usize;
+            self.acc.copy_from_slice(&self.pending[s * w..(s + 1) * w]);
         } else {
+            self.acc.iter_mut().for_each(|a| *a = 0.0);
             let last_i = last as i64;
             let last_slot = (last % n) as usize;
             for (j, &h) in self.taps.iter().enumerate() {
