@@ -451,8 +451,11 @@ pub struct Timings {
     pub initialization_s: f64,
     /// The stepping loop from the first to the last communication point, s.
     pub stepping_s: f64,
-    /// The master's own part of `stepping_s` (bookkeeping, copying, recording): `stepping_s`
-    /// minus every component's do-step and exchange time, s.
+    /// The master's own part of `stepping_s` (bookkeeping, copying, recording), s: on the timed
+    /// steps (every [`TIMED_EVERY`]-th) their wall time minus every component's do-step and
+    /// exchange time on them, that share applied to `stepping_s`. (The timed steps carry the
+    /// clock readings, which the untimed ones do not: comparing their component times, scaled,
+    /// with the stepping time of all steps put more than all of it into the components.)
     pub master_s: f64,
 }
 
@@ -784,6 +787,7 @@ impl System {
             plan,
             grid,
             next: 0,
+            timed_stepping_s: 0.0,
             config: *config,
             recording: Recording::default(),
             interpolation: Interpolation::default(),
@@ -1127,6 +1131,8 @@ pub struct Simulation {
     config: RunConfig,
     recording: Recording,
     timings: Timings,
+    /// The stepping wall time of the timed steps only (see [`Timings::master_s`]), s.
+    timed_stepping_s: f64,
     /// Leaders, followers and the interpolated connections of [`Algorithm::Interpolated`].
     interpolation: Interpolation,
     /// [`InitialInputs::Zero`] and the first step not taken yet: every connected input is set
@@ -1291,6 +1297,7 @@ impl Simulation {
             return Ok(false);
         }
         let started = Instant::now();
+        let timed = self.next % TIMED_EVERY == 0; // as Simulation::clock decides
         let t = self.grid.point(self.next);
         let h = self.grid.point(self.next + 1) - t;
         let at = |source| MasterError::Step {
@@ -1327,7 +1334,11 @@ impl Simulation {
         if recorded {
             self.record();
         }
-        self.timings.stepping_s += started.elapsed().as_secs_f64();
+        let elapsed = started.elapsed().as_secs_f64();
+        self.timings.stepping_s += elapsed;
+        if timed {
+            self.timed_stepping_s += elapsed;
+        }
         Ok(true)
     }
 
@@ -1340,6 +1351,16 @@ impl Simulation {
         // to all the steps done.
         let done = self.next;
         let timed = done.div_ceil(TIMED_EVERY);
+        let spent_timed: f64 = self
+            .timings
+            .components
+            .iter()
+            .map(|c| c.do_step_s + c.exchange_s)
+            .sum();
+        if self.timed_stepping_s > 0.0 {
+            let share = (1.0 - spent_timed / self.timed_stepping_s).clamp(0.0, 1.0);
+            self.timings.master_s = share * self.timings.stepping_s;
+        }
         if timed > 0 {
             let scale = done as f64 / timed as f64;
             for c in &mut self.timings.components {
@@ -1347,13 +1368,6 @@ impl Simulation {
                 c.exchange_s *= scale;
             }
         }
-        let spent: f64 = self
-            .timings
-            .components
-            .iter()
-            .map(|c| c.do_step_s + c.exchange_s)
-            .sum();
-        self.timings.master_s = (self.timings.stepping_s - spent).max(0.0);
         Ok(RunResult {
             recording: std::mem::take(&mut self.recording),
             timings: std::mem::take(&mut self.timings),
