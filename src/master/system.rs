@@ -1159,7 +1159,12 @@ impl Simulation {
     /// A start time when the current step is one of the timed ones (every [`TIMED_EVERY`]-th),
     /// else None.
     fn clock(&self) -> Option<Instant> {
-        (self.next % TIMED_EVERY == 0).then(Instant::now)
+        self.is_timed_step().then(Instant::now)
+    }
+
+    /// Whether the current step is one of the timed ones (every [`TIMED_EVERY`]-th).
+    fn is_timed_step(&self) -> bool {
+        self.next % TIMED_EVERY == 0
     }
 
     /// Hands every point recorded since the last drain to `push(t, values)` (`values` in the
@@ -1297,7 +1302,7 @@ impl Simulation {
             return Ok(false);
         }
         let started = Instant::now();
-        let timed = self.next % TIMED_EVERY == 0; // as Simulation::clock decides
+        let timed = self.is_timed_step();
         let t = self.grid.point(self.next);
         let h = self.grid.point(self.next + 1) - t;
         let at = |source| MasterError::Step {
