@@ -1,7 +1,8 @@
 //! Anti-alias decimation of a multichannel stream by a whole factor `M` (docs/model.md section
 //! 11.5): a linear-phase FIR low-pass designed by the window method with a Kaiser window, applied
-//! only at the kept samples (polyphase: each input row is added, times its tap, to the running
-//! sums of the outputs whose window holds it), one input row at a time with constant memory.
+//! only at the kept samples (polyphase: each block of `M` input rows is added, times its taps,
+//! to the running sums of the outputs whose window holds it, as one small matrix product), one
+//! input row at a time with constant memory.
 //!
 //! Design (Kaiser, "Nonrecursive digital filter design using the I0-sinh window function", Proc.
 //! IEEE ISCAS 1974, 20-23; the formulas as in Oppenheim & Schafer, "Discrete-Time Signal
@@ -34,6 +35,9 @@
 //! Factor 1 passes every row through unchanged.
 
 use std::f64::consts::PI;
+
+use ndarray::Array2;
+use ndarray::linalg::general_mat_mul;
 
 use crate::InputError;
 
@@ -135,23 +139,46 @@ pub(crate) type Emit<'a, E> = dyn FnMut(f64, &[f64]) -> Result<(), E> + 'a;
 
 /// Streaming decimator of rows of `width` channels (module doc). Push the rows of a uniformly
 /// sampled record in time order with [`Decimator::push`], then call [`Decimator::finish`] once;
-/// both hand every output row to `emit` as soon as it is complete (output `k` waits for `D` rows
-/// after input `k M`).
+/// both hand every output row to `emit` in order, [`Decimator::push`] as soon as the block of
+/// rows that completes it is in (output `k` waits for `D` rows after input `k M`, and at most
+/// `(B - 1) M` rows more, `B` = [`OUTPUTS_PER_BLOCK`]).
+///
+/// The running sums of the open outputs are updated once per block of `L = B M` input rows, as
+/// one small matrix product (docs/model.md section 11.5): with `D = q M` (whole `q`, module doc),
+/// the block `b` of rows `i = (b - 1) L + 1 + r`, `r = 0..L-1` (block 0 holds row 0 alone, at
+/// `r = L - 1`), enters the `2 q + B` outputs `k = (b - 1) B - q + 1 + p`, `p = 0..2q+B-1`, with
+/// the taps `T[p][r] = h[(p + 1) M - 1 - r]` (zero outside `0..N`), so
+/// `S[2q+B x width] += T[2q+B x L] X[L x width]` (the `matrixmultiply` kernels through
+/// `ndarray`, which pick the widest SIMD the processor has at run time; the width is padded with
+/// zero channels to a multiple of [`WIDTH_MULTIPLE`] so that no kernel works on a partial tile).
+/// The block completes the outputs up to `b B - q`; the sums differ from row-by-row ones only
+/// by rounding (another order of the additions). Each row of a block is multiplied by the taps
+/// of all `2 q + B` outputs, zero for the outputs whose window it is not in, so a non-finite
+/// input makes those outputs NaN too (a run stops at a non-finite state before it records it).
 #[derive(Debug, Clone)]
 pub struct Decimator {
     factor: usize,
     taps: Vec<f64>,
     width: usize,
-    /// The last `N` input rows, row `i` at slot `i mod N` (for the outputs near the ends).
+    /// The last `R = N + L` input rows, row `i` at slot `i mod R` (for the outputs near the
+    /// ends, which may be emitted up to `L` rows after their window is complete).
     ring: Vec<f64>,
-    /// Running sums of the outputs whose window has started and not yet ended, output `k` at
-    /// slot `k mod K` (`K` slots of `width` channels): each input row is added, times its tap, to
-    /// every output it belongs to, so the filter's state stays a few `width`-rows (in cache)
-    /// instead of a pass over the `N` rows of the ring per output.
-    pending: Vec<f64>,
-    /// `K`, the number of slots of `pending`: `2 D / M + 2` (at most `2 D / M + 1` outputs are
-    /// open at a time).
-    slots: usize,
+    /// `T`, `(2q + B) x L`: the taps each row of a block gives each open output (struct doc).
+    tap_matrix: Array2<f64>,
+    /// `X`, `L x padded width`: the rows of the current block, row `i` at `(i - 1) mod L`, the
+    /// padding channels zero.
+    block: Array2<f64>,
+    /// Running sums of the outputs whose window has started, one padded row each: rows
+    /// `base..base + 2q + B` hold the outputs `base_out..base_out + 2q + B`, the rows after
+    /// them are zero (the sums of outputs not yet started). The window moves down `B` rows per
+    /// block and is copied back to the top when it reaches the bottom, so that it is always one
+    /// contiguous matrix for the product.
+    pending: Array2<f64>,
+    /// First row of the window in `pending`.
+    base: usize,
+    /// Output index held by row `base` (`(b - 1) B - q + 1` for the next block `b`; negative at
+    /// the start).
+    base_out: i64,
     /// Their times.
     times: Vec<f64>,
     /// Input row 0 (the centre of the reflection at the start).
@@ -163,20 +190,48 @@ pub struct Decimator {
     acc: Vec<f64>,
 }
 
+/// `B`: outputs completed per block product (struct doc). `2 q + B = 48` open outputs, whole
+/// tiles of the 8-row kernels, and blocks of `4 M` rows, so that each kernel call does `4 M`
+/// multiply-adds per sum it loads and stores.
+pub(crate) const OUTPUTS_PER_BLOCK: usize = 4;
+
+/// The block products' width is padded to a multiple of this (the SIMD kernels' tile).
+const WIDTH_MULTIPLE: usize = 8;
+
+/// Rows of [`Decimator::pending`] beyond its window (how many rows the window moves between
+/// two copies back to the top).
+const PENDING_SPARE_ROWS: usize = 16 * OUTPUTS_PER_BLOCK;
+
 impl Decimator {
     /// A decimator by `factor` (1..=[`MAX_FACTOR`]) for rows of `width` channels.
     pub fn new(factor: usize, width: usize) -> Result<Self, InputError> {
         let taps = design_taps(factor)?;
         let n = taps.len();
-        let slots = (n - 1) / factor + 2;
+        let delay = (n - 1) / 2;
+        // The design's order is an even number of output periods (module doc): D = q M.
+        debug_assert!(factor == 1 || delay % factor == 0);
+        let q = delay / factor;
+        let open = 2 * q + OUTPUTS_PER_BLOCK;
+        let rows = OUTPUTS_PER_BLOCK * factor;
+        let tap_matrix = Array2::from_shape_fn((open, rows), |(p, r)| {
+            match ((p + 1) * factor).checked_sub(1 + r) {
+                Some(j) if j < n => taps[j],
+                _ => 0.0,
+            }
+        });
+        let padded = width.div_ceil(WIDTH_MULTIPLE) * WIDTH_MULTIPLE;
+        let ring_rows = n + rows;
         Ok(Self {
             factor,
             taps,
             width,
-            ring: vec![0.0; n * width],
-            pending: vec![0.0; slots * width],
-            slots,
-            times: vec![0.0; n],
+            ring: vec![0.0; ring_rows * width],
+            tap_matrix,
+            block: Array2::zeros((rows, padded)),
+            pending: Array2::zeros((open + PENDING_SPARE_ROWS, padded)),
+            base: 0,
+            base_out: -((q + OUTPUTS_PER_BLOCK) as i64) + 1,
+            times: vec![0.0; ring_rows],
             first: Vec::with_capacity(width),
             count: 0,
             next_out: 0,
@@ -209,8 +264,8 @@ impl Decimator {
             self.count += 1;
             return emit(t_s, row);
         }
-        let n = self.taps.len() as u64;
-        let slot = (self.count % n) as usize;
+        let ring_rows = self.times.len() as u64;
+        let slot = (self.count % ring_rows) as usize;
         let w = self.width;
         self.ring[slot * w..(slot + 1) * w].copy_from_slice(row);
         self.times[slot] = t_s;
@@ -220,36 +275,48 @@ impl Decimator {
         }
         let newest = self.count;
         self.count += 1;
-        let (m, d) = (self.factor as u64, self.delay() as u64);
-        // Row i enters outputs k with |k M - i| <= D whose window starts at or after row 0
-        // (k M >= D; the earlier ones reflect about row 0 and are computed from the ring), with
-        // tap h[k M + D - i]; the first row of a window (tap N - 1) starts its sum.
-        let k_lo = newest.saturating_sub(d).div_ceil(m).max(d.div_ceil(m));
-        let k_hi = (newest + d) / m;
-        let mut s = (k_lo % self.slots as u64) as usize;
-        for k in k_lo..=k_hi {
-            let j = (k * m + d - newest) as usize;
-            let h = self.taps[j];
-            let sum = &mut self.pending[s * w..(s + 1) * w];
-            if j + 1 == self.taps.len() {
-                for (a, x) in sum.iter_mut().zip(row) {
-                    *a = h * x;
-                }
-            } else {
-                for (a, x) in sum.iter_mut().zip(row) {
-                    *a += h * x;
-                }
-            }
-            s = if s + 1 == self.slots { 0 } else { s + 1 };
+        let l = self.block.nrows() as u64;
+        // Row i at (i - 1) mod L of the block (struct doc); the block ends with i = b L.
+        let r = ((newest + l - 1) % l) as usize;
+        self.block
+            .row_mut(r)
+            .iter_mut()
+            .zip(row)
+            .for_each(|(a, &x)| *a = x);
+        if newest % l != 0 {
+            return Ok(());
         }
+        let open = self.tap_matrix.nrows();
+        let mut sums = self
+            .pending
+            .slice_mut(ndarray::s![self.base..self.base + open, ..]);
+        general_mat_mul(1.0, &self.tap_matrix, &self.block, 1.0, &mut sums);
+        let (m, d) = (self.factor as u64, self.delay() as u64);
         while self.next_out * m + d <= newest {
             self.emit_next(newest, false, emit)?;
+        }
+        // The next block's window: B rows down, its last B rows (new outputs) zero.
+        self.base += OUTPUTS_PER_BLOCK;
+        self.base_out += OUTPUTS_PER_BLOCK as i64;
+        if self.base + open > self.pending.nrows() {
+            let (base, still_open) = (self.base, open - OUTPUTS_PER_BLOCK);
+            for i in 0..still_open {
+                let (mut to, from) = self
+                    .pending
+                    .multi_slice_mut((ndarray::s![i, ..], ndarray::s![base + i, ..]));
+                to.assign(&from);
+            }
+            self.pending
+                .slice_mut(ndarray::s![still_open.., ..])
+                .fill(0.0);
+            self.base = 0;
         }
         Ok(())
     }
 
-    /// Emits the output rows still waiting for rows after the end (the record continued by
-    /// point reflection about its last row). Call once, after the last [`Decimator::push`].
+    /// Emits the output rows not yet emitted: those still waiting for rows after the end (the
+    /// record continued by point reflection about its last row) and those of the last, partial
+    /// block. Call once, after the last [`Decimator::push`].
     pub fn finish<E>(&mut self, emit: &mut Emit<'_, E>) -> Result<(), E> {
         if self.factor == 1 || self.count == 0 {
             return Ok(());
@@ -262,27 +329,31 @@ impl Decimator {
     }
 
     /// Computes and emits output `next_out`; `last` is the newest input row, the end of the
-    /// record when `at_end`.
+    /// record when `at_end`. In a push (not `at_end`), an output whose window starts at or after
+    /// row 0 is read from the block sums; the others are summed from the ring.
     fn emit_next<E>(&mut self, last: u64, at_end: bool, emit: &mut Emit<'_, E>) -> Result<(), E> {
-        let n = self.taps.len() as u64;
+        let ring_rows = self.times.len() as u64;
         let (m, d) = (self.factor as u64, self.delay() as i64);
         let centre = (self.next_out * m) as i64;
         let w = self.width;
-        let inside = centre - d >= 0 && centre + d <= last as i64;
-        if inside {
-            // Summed row by row in push.
-            let s = (self.next_out % self.slots as u64) as usize;
-            self.acc.copy_from_slice(&self.pending[s * w..(s + 1) * w]);
+        if !at_end && centre - d >= 0 {
+            // Summed block by block in push: output `next_out` is row `base + (next_out -
+            // base_out)` of `pending`.
+            let s = (self.base as i64 + self.next_out as i64 - self.base_out) as usize;
+            self.acc
+                .iter_mut()
+                .zip(self.pending.row(s))
+                .for_each(|(a, &x)| *a = x);
         } else {
             self.acc.iter_mut().for_each(|a| *a = 0.0);
             let last_i = last as i64;
-            let last_slot = (last % n) as usize;
+            let last_slot = (last % ring_rows) as usize;
             for (j, &h) in self.taps.iter().enumerate() {
                 let (sign, c_first, c_last, i) = reflect(
                     centre + d - j as i64,
                     if at_end { last_i } else { i64::MAX },
                 );
-                let s = (i as u64 % n) as usize;
+                let s = (i as u64 % ring_rows) as usize;
                 for c in 0..w {
                     let x = sign * self.ring[s * w + c]
                         + c_first * self.first[c]
@@ -291,7 +362,7 @@ impl Decimator {
                 }
             }
         }
-        let t = self.times[((centre as u64) % n) as usize];
+        let t = self.times[((centre as u64) % ring_rows) as usize];
         self.next_out += 1;
         emit(t, &self.acc)
     }
