@@ -132,14 +132,14 @@ impl TrackModel for ZhaiTrack {
     fn rail_displacements(
         &mut self,
         u: &[f64],
-        v: &[f64],
+        _v: &[f64],
         x_m: &[f64; AXLES],
         z_out: &mut [f64; AXLES],
     ) -> Result<(), InputError> {
         let local = self.local(x_m);
         self.track.locate(&mut self.points, &local)?;
         for (k, z) in z_out.iter_mut().enumerate() {
-            *z = self.track.rail_state_at(&self.points, k, u, v)?.0;
+            *z = self.track.rail_displacement_at(&self.points, k, u)?;
         }
         Ok(())
     }

@@ -86,6 +86,19 @@ impl Track {
         Ok((dot(shape, &u[..nm]), dot(shape, &v[..nm])))
     }
 
+    /// Rail displacement `z_r` \[m\] at located point `j` (the displacement of
+    /// [`rail_state_at`](Track::rail_state_at) without the velocity's pass over the modes).
+    pub fn rail_displacement_at(
+        &self,
+        points: &RailPoints,
+        j: usize,
+        u: &[f64],
+    ) -> Result<f64, InputError> {
+        self.check_points(points, j)?;
+        self.check_state_len("u", u)?;
+        Ok(dot(points.shape(j), &u[..self.mode_count()]))
+    }
+
     /// [`accelerations`](Track::accelerations) with the wheel forces at located points:
     /// `forces_n[j]` is the lumped force of wheelset `j` on both rails \[N\] (positive down).
     pub fn accelerations_at(
