@@ -246,7 +246,7 @@ impl Zhai {
 
     /// Find the first non-finite entry of u, v, a; a cheap vectorised test first.
     fn check_finite<S: SecondOrderSystem>(&self, system: &S) -> Result<(), StepError<S::Error>> {
-        if all_finite(&self.u) && all_finite(&self.v) && all_finite(&self.a) {
+        if maybe_all_finite(&self.u, &self.v, &self.a) {
             return Ok(());
         }
         for (quantity, values) in [
@@ -308,18 +308,22 @@ impl Zhai {
     }
 }
 
-/// Whether every entry is finite: `0 x` is 0 for a finite `x` and NaN otherwise, so a sum of
-/// them is NaN exactly when some entry is not finite (no overflow possible); eight independent
-/// partial sums let the loop vectorise.
-fn all_finite(x: &[f64]) -> bool {
+/// Whether every entry of `u`, `v` and `a` is finite, or possibly not: a sum with an infinite
+/// or NaN term is infinite or NaN, so a finite sum proves every term finite; a non-finite sum of
+/// finite terms (an overflow, above 1e308) only sends the caller to its entry-by-entry search,
+/// which then finds nothing. One addition per entry, into eight independent partial sums (the
+/// loop vectorises and its chain is one addition per eight entries of the three).
+fn maybe_all_finite(u: &[f64], v: &[f64], a: &[f64]) -> bool {
     let mut acc = [0.0f64; 8];
-    let chunks = x.chunks_exact(8);
-    let tail = chunks.remainder();
-    for c in chunks {
-        for j in 0..8 {
-            acc[j] += c[j] * 0.0;
+    let mut tail = 0.0;
+    for x in [u, v, a] {
+        let chunks = x.chunks_exact(8);
+        tail += chunks.remainder().iter().sum::<f64>();
+        for c in chunks {
+            for j in 0..8 {
+                acc[j] += c[j];
+            }
         }
     }
-    let tail_sum: f64 = tail.iter().map(|v| v * 0.0).sum();
-    (acc.iter().sum::<f64>() + tail_sum) == 0.0
+    (acc.iter().sum::<f64>() + tail).is_finite()
 }

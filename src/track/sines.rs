@@ -89,17 +89,26 @@ pub(crate) fn sine_series_pair(theta: f64, a: &[f64], b: &[f64]) -> (f64, f64) {
 }
 
 /// `out[k-1] = weight sin(k theta)` for `k = 1..out.len()` (a sampled mode-shape vector).
+///
+/// Mode `k = LANES b + j + 1` is `Im(e^{i (j+1) theta} e^{i LANES b theta})`: the `LANES` seeds
+/// (times `weight`) and one phasor per block, advanced by the block step, so every entry is one
+/// product of two phasors (independent of the others) and the only chain is the block phasor's
+/// (the same rotations, with the same error, as the lanes of [`sine_series`]).
 pub(crate) fn fill_sines(theta: f64, weight: f64, out: &mut [f64]) {
-    let mut p = Phasors::new(theta);
+    let p = Phasors::new(theta);
+    let (ws, wc) = (p.s.map(|s| weight * s), p.c.map(|c| weight * c));
+    let (mut bs, mut bc) = (0.0, 1.0);
     let mut blocks = out.chunks_exact_mut(LANES);
     for block in &mut blocks {
-        for (o, &sj) in block.iter_mut().zip(&p.s) {
-            *o = weight * sj;
+        for ((o, &s), &c) in block.iter_mut().zip(&ws).zip(&wc) {
+            *o = s * bc + c * bs;
         }
-        p.advance();
+        let bc_next = bc * p.step_c - bs * p.step_s;
+        bs = bs * p.step_c + bc * p.step_s;
+        bc = bc_next;
     }
-    for (j, o) in blocks.into_remainder().iter_mut().enumerate() {
-        *o = weight * p.s[j];
+    for ((o, &s), &c) in blocks.into_remainder().iter_mut().zip(&ws).zip(&wc) {
+        *o = s * bc + c * bs;
     }
 }
 
@@ -162,6 +171,12 @@ mod tests {
             for (k, o) in out.iter().enumerate() {
                 let e = (o - 2.0 * ((k + 1) as f64 * theta).sin()).abs();
                 assert!(e < 2.0 * tol(k), "theta {theta} k {k}: {e:e}");
+            }
+            // The seed-times-block-phasor products of fill_sines: the same error model.
+            fill_sines(theta, 2.0, &mut out);
+            for (k, o) in out.iter().enumerate() {
+                let e = (o - 2.0 * ((k + 1) as f64 * theta).sin()).abs();
+                assert!(e < 2.0 * tol(k), "fill_sines theta {theta} k {k}: {e:e}");
             }
         }
     }
