@@ -139,9 +139,8 @@ pub(crate) type Emit<'a, E> = dyn FnMut(f64, &[f64]) -> Result<(), E> + 'a;
 
 /// Streaming decimator of rows of `width` channels (module doc). Push the rows of a uniformly
 /// sampled record in time order with [`Decimator::push`], then call [`Decimator::finish`] once;
-/// both hand every output row to `emit` in order, [`Decimator::push`] as soon as the block of
-/// rows that completes it is in (output `k` waits for `D` rows after input `k M`, and at most
-/// `(B - 1) M` rows more, `B` = [`OUTPUTS_PER_BLOCK`]).
+/// both hand every output row to `emit` as soon as it is complete (output `k` waits for `D` rows
+/// after input `k M`, and is emitted by the push of that row).
 ///
 /// The running sums of the open outputs are updated once per block of `L = B M` input rows, as
 /// one small matrix product (docs/model.md section 11.5): with `D = q M` (whole `q`, module doc),
@@ -151,8 +150,10 @@ pub(crate) type Emit<'a, E> = dyn FnMut(f64, &[f64]) -> Result<(), E> + 'a;
 /// `S[2q+B x width] += T[2q+B x L] X[L x width]` (the `matrixmultiply` kernels through
 /// `ndarray`, which pick the widest SIMD the processor has at run time; the width is padded with
 /// zero channels to a multiple of [`WIDTH_MULTIPLE`] so that no kernel works on a partial tile).
-/// The block completes the outputs up to `b B - q`; the sums differ from row-by-row ones only
-/// by rounding (another order of the additions). Each row of a block is multiplied by the taps
+/// The block completes the outputs up to `b B - q`. The outputs complete within a block (at
+/// its rows `M`, `2 M`, .., `(B - 1) M`) are emitted at once, their sums plus the block's rows
+/// so far times their taps (at most `(B - 1) M` rows of `width` multiply-adds). The sums differ
+/// from row-by-row ones only by rounding (another order of the additions). Each row of a block is multiplied by the taps
 /// of all `2 q + B` outputs, zero for the outputs whose window it is not in, so a non-finite
 /// input makes those outputs NaN too (a run stops at a non-finite state before it records it).
 #[derive(Debug, Clone)]
@@ -161,7 +162,7 @@ pub struct Decimator {
     taps: Vec<f64>,
     width: usize,
     /// The last `R = N + L` input rows, row `i` at slot `i mod R` (for the outputs near the
-    /// ends, which may be emitted up to `L` rows after their window is complete).
+    /// ends).
     ring: Vec<f64>,
     /// `T`, `(2q + B) x L`: the taps each row of a block gives each open output (struct doc).
     tap_matrix: Array2<f64>,
@@ -283,17 +284,20 @@ impl Decimator {
             .iter_mut()
             .zip(row)
             .for_each(|(a, &x)| *a = x);
-        if newest % l != 0 {
-            return Ok(());
-        }
+        let block_done = newest % l == 0;
         let open = self.tap_matrix.nrows();
-        let mut sums = self
-            .pending
-            .slice_mut(ndarray::s![self.base..self.base + open, ..]);
-        general_mat_mul(1.0, &self.tap_matrix, &self.block, 1.0, &mut sums);
+        if block_done {
+            let mut sums = self
+                .pending
+                .slice_mut(ndarray::s![self.base..self.base + open, ..]);
+            general_mat_mul(1.0, &self.tap_matrix, &self.block, 1.0, &mut sums);
+        }
         let (m, d) = (self.factor as u64, self.delay() as u64);
         while self.next_out * m + d <= newest {
             self.emit_next(newest, false, emit)?;
+        }
+        if !block_done {
+            return Ok(());
         }
         // The next block's window: B rows down, its last B rows (new outputs) zero.
         self.base += OUTPUTS_PER_BLOCK;
@@ -314,9 +318,8 @@ impl Decimator {
         Ok(())
     }
 
-    /// Emits the output rows not yet emitted: those still waiting for rows after the end (the
-    /// record continued by point reflection about its last row) and those of the last, partial
-    /// block. Call once, after the last [`Decimator::push`].
+    /// Emits the output rows still waiting for rows after the end (the record continued by
+    /// point reflection about its last row). Call once, after the last [`Decimator::push`].
     pub fn finish<E>(&mut self, emit: &mut Emit<'_, E>) -> Result<(), E> {
         if self.factor == 1 || self.count == 0 {
             return Ok(());
@@ -330,20 +333,28 @@ impl Decimator {
 
     /// Computes and emits output `next_out`; `last` is the newest input row, the end of the
     /// record when `at_end`. In a push (not `at_end`), an output whose window starts at or after
-    /// row 0 is read from the block sums; the others are summed from the ring.
+    /// row 0 is read from the block sums (struct doc); the others are summed from the ring.
     fn emit_next<E>(&mut self, last: u64, at_end: bool, emit: &mut Emit<'_, E>) -> Result<(), E> {
         let ring_rows = self.times.len() as u64;
         let (m, d) = (self.factor as u64, self.delay() as i64);
         let centre = (self.next_out * m) as i64;
         let w = self.width;
         if !at_end && centre - d >= 0 {
-            // Summed block by block in push: output `next_out` is row `base + (next_out -
-            // base_out)` of `pending`.
-            let s = (self.base as i64 + self.next_out as i64 - self.base_out) as usize;
+            // Summed block by block in push: output `next_out` is row `base + p` of `pending`,
+            // `p = next_out - base_out`. An output completed before the end of its block (at row
+            // `last`) still needs the block's rows so far, `r < last mod L`, times `T[p][r]`.
+            let p = (self.next_out as i64 - self.base_out) as usize;
             self.acc
                 .iter_mut()
-                .zip(self.pending.row(s))
+                .zip(self.pending.row(self.base + p))
                 .for_each(|(a, &x)| *a = x);
+            let filled = (last % self.block.nrows() as u64) as usize;
+            for r in 0..filled {
+                let h = self.tap_matrix[[p, r]];
+                for (a, &x) in self.acc.iter_mut().zip(self.block.row(r)) {
+                    *a += h * x;
+                }
+            }
         } else {
             self.acc.iter_mut().for_each(|a| *a = 0.0);
             let last_i = last as i64;
