@@ -36,8 +36,8 @@
 
 use std::f64::consts::PI;
 
-use ndarray::Array2;
 use ndarray::linalg::general_mat_mul;
+use ndarray::{Array2, ArrayView1, ArrayViewMut1, Zip};
 
 use crate::InputError;
 
@@ -280,10 +280,8 @@ impl Decimator {
         // Row i at (i - 1) mod L of the block (struct doc); the block ends with i = b L.
         let r = ((newest + l - 1) % l) as usize;
         self.block
-            .row_mut(r)
-            .iter_mut()
-            .zip(row)
-            .for_each(|(a, &x)| *a = x);
+            .slice_mut(ndarray::s![r, ..w])
+            .assign(&ArrayView1::from(row));
         let block_done = newest % l == 0;
         let open = self.tap_matrix.nrows();
         if block_done {
@@ -344,16 +342,14 @@ impl Decimator {
             // `p = next_out - base_out`. An output completed before the end of its block (at row
             // `last`) still needs the block's rows so far, `r < last mod L`, times `T[p][r]`.
             let p = (self.next_out as i64 - self.base_out) as usize;
-            self.acc
-                .iter_mut()
-                .zip(self.pending.row(self.base + p))
-                .for_each(|(a, &x)| *a = x);
+            let mut acc = ArrayViewMut1::from(&mut self.acc[..]);
+            acc.assign(&self.pending.slice(ndarray::s![self.base + p, ..w]));
             let filled = (last % self.block.nrows() as u64) as usize;
             for r in 0..filled {
                 let h = self.tap_matrix[[p, r]];
-                for (a, &x) in self.acc.iter_mut().zip(self.block.row(r)) {
-                    *a += h * x;
-                }
+                Zip::from(&mut acc)
+                    .and(self.block.slice(ndarray::s![r, ..w]))
+                    .for_each(|a, &x| *a += h * x);
             }
         } else {
             self.acc.iter_mut().for_each(|a| *a = 0.0);
