@@ -153,9 +153,10 @@ pub(crate) type Emit<'a, E> = dyn FnMut(f64, &[f64]) -> Result<(), E> + 'a;
 /// The block completes the outputs up to `b B - q`. The outputs complete within a block (at
 /// its rows `M`, `2 M`, .., `(B - 1) M`) are emitted at once, their sums plus the block's rows
 /// so far times their taps (at most `(B - 1) M` rows of `width` multiply-adds). The sums differ
-/// from row-by-row ones only by rounding (another order of the additions). Each row of a block is multiplied by the taps
-/// of all `2 q + B` outputs, zero for the outputs whose window it is not in, so a non-finite
-/// input makes those outputs NaN too (a run stops at a non-finite state before it records it).
+/// from row-by-row ones only by rounding (another order of the additions). Each row of a block
+/// is multiplied by the taps of all `2 q + B` outputs, zero for the outputs whose window it is
+/// not in, so a non-finite input makes those outputs NaN too (a run stops at a non-finite state
+/// before it records it).
 #[derive(Debug, Clone)]
 pub struct Decimator {
     factor: usize,
