@@ -11,7 +11,10 @@ use serde::Serialize;
 use super::general::{Column, master_err, open_system};
 use super::locomotive_ssp::{LOCOMOTIVE, drive_name};
 use crate::InputError;
+use crate::drive::simulation::SAME_STEP_REL;
+use crate::fmi::model::FmuModel;
 use crate::fmus::gear_transmission as gt;
+use crate::fmus::locomotive_track as lt;
 use crate::master::ssp::SspError;
 use crate::master::{
     Algorithm, Channel, InitialInputs, MasterError, Recording, RunConfig, System, Timings,
@@ -456,6 +459,57 @@ pub fn run_cosim_into_with_points(
     run_into(options, control, false, progress, sink, points).map(|(run, _)| run)
 }
 
+/// The highest degree of the output polynomials of `system`'s leaders over a communication step
+/// `step_s`, when every component that reports output derivatives is a GearTransmission (or the
+/// LocomotiveTrack, a follower whose derivatives the limit leaves alone): a
+/// drive's outputs follow the polynomial through its sub-step values (degree = sub-steps per
+/// step, `ceil(step / internal_step)`, as the drive sub-steps; docs/cosimulation.md), so its
+/// derivatives above that order are zero and the interpolated algorithm need not ask them. Each
+/// drive's `internal_step` is the one the run sets (the last start value given for it, else its
+/// modelDescription start). None (no limit) when a component is of another kind or a step
+/// cannot be read.
+pub(crate) fn output_polynomial_degree(system: &System, step_s: f64) -> Option<usize> {
+    let internal_step = gt::parameter_name(gt::VR_INTERNAL_STEP);
+    let mut degree = 1;
+    for name in system.component_names() {
+        let md = system.fmu(name)?.model_description();
+        let cs = md.co_simulation.as_ref()?;
+        if cs.max_output_derivative_order == 0 {
+            continue;
+        }
+        if cs.model_identifier == <lt::Model as FmuModel>::MODEL_IDENTIFIER {
+            // A follower: its derivatives (true rates of its states) are not limited.
+            continue;
+        }
+        if cs.model_identifier != <gt::Model as FmuModel>::MODEL_IDENTIFIER {
+            return None;
+        }
+        let var = VarRef::new(name, internal_step);
+        let given = system
+            .start_values()
+            .iter()
+            .rev()
+            .find(|(v, _)| *v == var)
+            .map(|(_, value)| value.clone());
+        let start = given.or_else(|| {
+            md.variables
+                .iter()
+                .find(|v| v.name == internal_step)
+                .and_then(|v| v.start.clone())
+        });
+        let Some(Value::Real(h)) = start else {
+            return None;
+        };
+        if !(h > 0.0 && h.is_finite()) {
+            return None;
+        }
+        // As the drive counts its sub-steps (a step longer by rounding only takes no extra one).
+        let substeps = (step_s / h * (1.0 - SAME_STEP_REL)).ceil().max(1.0) as usize;
+        degree = degree.max(substeps);
+    }
+    Some(degree)
+}
+
 fn sink_error(e: std::io::Error) -> CosimError {
     CosimError::Output(e.to_string())
 }
@@ -492,7 +546,7 @@ fn run_into(
     sink: &mut dyn ChannelSink,
     points: &mut dyn ChannelSink,
 ) -> Result<(CosimRun, Vec<ComponentIo>), CosimError> {
-    let config = run_config(options)?;
+    let mut config = run_config(options)?;
     if let Some(mm) = options.crack_depth_mm {
         InputError::check_non_negative("cosim.crack_depth_mm", mm)?;
     }
@@ -533,6 +587,7 @@ fn run_into(
         options.step_s,
     )?;
     let mut decimator = Decimator::new(factor, sources.len())?;
+    config.derivative_order_limit = output_polynomial_degree(&system, options.step_s);
     let mut sim = system.start(&config).map_err(boxed)?;
     // Where each channel is in the recorded row.
     let columns = sources

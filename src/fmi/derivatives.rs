@@ -33,6 +33,10 @@ pub struct InputDerivatives {
     /// Per input slot: derivatives of orders 1..=max_order (zeros when not set).
     values: Vec<Vec<f64>>,
     any: bool,
+    /// The highest order set since the last [`InputDerivatives::clear`] (0: none): the Taylor
+    /// sums stop there, the orders above being zero.
+    #[serde(default)]
+    top: usize,
 }
 
 impl InputDerivatives {
@@ -42,6 +46,7 @@ impl InputDerivatives {
             max_order,
             values: vec![vec![0.0; max_order]; inputs],
             any: false,
+            top: 0,
         }
     }
 
@@ -64,6 +69,7 @@ impl InputDerivatives {
             .ok_or_else(|| format!("input slot {slot} out of range"))?;
         row[order - 1] = value;
         self.any = true;
+        self.top = self.top.max(order);
         Ok(())
     }
 
@@ -77,10 +83,12 @@ impl InputDerivatives {
         &self.values[slot]
     }
 
-    /// Input slot `slot` with value `x0` at the communication point, `tau` s later.
+    /// Input slot `slot` with value `x0` at the communication point, `tau` s later (the Taylor
+    /// sum up to the highest order set: the same value as over every order, whose terms above
+    /// are zero).
     pub fn value(&self, slot: usize, x0: f64, tau: f64) -> f64 {
         if self.any {
-            taylor(x0, &self.values[slot], tau)
+            taylor(x0, &self.values[slot][..self.top], tau)
         } else {
             x0
         }
@@ -90,9 +98,10 @@ impl InputDerivatives {
     pub(crate) fn clear(&mut self) {
         if self.any {
             for row in &mut self.values {
-                row.fill(0.0);
+                row[..self.top].fill(0.0);
             }
             self.any = false;
+            self.top = 0;
         }
     }
 }

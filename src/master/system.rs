@@ -211,6 +211,14 @@ pub struct RunConfig {
     pub record_every: usize,
     /// What the connected inputs hold at the first step.
     pub initial_inputs: InitialInputs,
+    /// [`Algorithm::Interpolated`]: the highest derivative order asked of a leader's outputs and
+    /// set on its followers' inputs (`None`: the leader's maxOutputDerivativeOrder; the
+    /// followers' own output derivatives fed to the leaders keep their declared order). A leader
+    /// whose outputs follow a polynomial of degree `d` over each step (GearTransmission: the
+    /// polynomial through its sub-step values, `d` = sub-steps per communication step,
+    /// docs/cosimulation.md) reports zero above order `d`: a limit of `d` gives the same run and
+    /// saves the calls and values of the zero orders.
+    pub derivative_order_limit: Option<usize>,
 }
 
 impl RunConfig {
@@ -225,6 +233,7 @@ impl RunConfig {
             instance_options: InstanceOptions::default(),
             record_every: 1,
             initial_inputs: InitialInputs::Exchanged,
+            derivative_order_limit: None,
         }
     }
 
@@ -751,6 +760,13 @@ impl System {
                  the outputs' polynomials, which a zero start does not have)",
             )));
         }
+        if config.derivative_order_limit == Some(0) {
+            return Err(MasterError::Input(InputError::new(
+                "derivative_order_limit",
+                0,
+                "must be at least 1 (order 1 is the least the interpolated algorithm passes)",
+            )));
+        }
         let started = Instant::now();
         let plan = Plan::new(self)?;
         let mut instances = Vec::with_capacity(self.components.len());
@@ -794,7 +810,8 @@ impl System {
             zero_inputs: zero,
         };
         if config.algorithm == Algorithm::Interpolated {
-            sim.interpolation = Interpolation::new(self, &sim.plan)?;
+            sim.interpolation =
+                Interpolation::new(self, &sim.plan, config.derivative_order_limit)?;
         }
         // The zero start (fmpy's simulate_ssp) exchanges nothing in Initialization Mode.
         let waves = if zero {
@@ -1457,7 +1474,7 @@ struct Interpolation {
 }
 
 impl Interpolation {
-    fn new(system: &System, plan: &Plan) -> Result<Self, MasterError> {
+    fn new(system: &System, plan: &Plan, limit: Option<usize>) -> Result<Self, MasterError> {
         let capabilities: Vec<(usize, bool)> = system
             .components
             .iter()
@@ -1500,7 +1517,7 @@ impl Interpolation {
             if is_leader(i) {
                 this.leaders.push(LeaderOutputs {
                     index: i,
-                    order: *order,
+                    order: limit.map_or(*order, |l| (*order).min(l)),
                     ..Default::default()
                 });
             }
@@ -1673,8 +1690,9 @@ impl Simulation {
         }
         for l in 0..ip.leaders.len() {
             let index = ip.leaders[l].index;
+            // Its connected outputs are read after its new inputs below (the values before them
+            // go to the followers as `values`).
             self.do_step(index, t, h)?;
-            self.read_outputs(index, false)?;
             let started = self.clock();
             let leader = &mut ip.leaders[l];
             let instance = &mut self.instances[index];
