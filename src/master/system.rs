@@ -953,6 +953,28 @@ pub fn initialization_waves(system: &System) -> Vec<InitializationWave> {
     waves
 }
 
+/// Whether output `vr` of `md` depends on an input at the same instant (its ModelStructure
+/// dependencies name an input; not stated: it may depend on every input).
+fn output_feeds_through(md: &super::ModelDescription, vr: u32) -> bool {
+    let Some(position) = md
+        .variables
+        .iter()
+        .position(|v| v.value_reference == vr && v.class.causality == Causality::Output)
+    else {
+        return true;
+    };
+    let Some(unknown) = md.model_structure.outputs.iter().find(|u| u.index == position + 1) else {
+        return true;
+    };
+    unknown.dependencies.as_ref().is_none_or(|deps| {
+        deps.iter().any(|&d| {
+            md.variables
+                .get(d.wrapping_sub(1))
+                .is_none_or(|v| v.class.causality == Causality::Input)
+        })
+    })
+}
+
 /// Where a value lives: component index and slot in that component's buffer of its type.
 #[derive(Debug, Clone, Copy)]
 struct Slot {
@@ -976,6 +998,13 @@ struct Reads {
     booleans: Vec<bool>,
     string_vrs: Vec<u32>,
     strings: Vec<String>,
+    /// What to read again once new inputs are set at a recorded point, after the connected
+    /// outputs were read just after the step: the indices into `real_vrs` of the connected
+    /// outputs that depend on an input (ModelStructure; undeclared dependencies count as
+    /// dependent) and of every recorded-only one; `refresh_vrs` alongside, `refreshed` scratch.
+    refresh: Vec<usize>,
+    refresh_vrs: Vec<u32>,
+    refreshed: Vec<f64>,
 }
 
 impl Reads {
@@ -1003,6 +1032,15 @@ impl Reads {
             var_type,
             index,
         }
+    }
+
+    /// Sets `refresh` from `feeds_through(vr)`: whether output `vr` depends on an input.
+    fn plan_refresh(&mut self, feeds_through: impl Fn(u32) -> bool) {
+        self.refresh = (0..self.real_vrs.len())
+            .filter(|&i| i >= self.connected_reals || feeds_through(self.real_vrs[i]))
+            .collect();
+        self.refresh_vrs = self.refresh.iter().map(|&i| self.real_vrs[i]).collect();
+        self.refreshed = vec![0.0; self.refresh.len()];
     }
 
     fn size_buffers(&mut self) {
@@ -1110,8 +1148,9 @@ impl Plan {
                 slot,
             });
         }
-        for reads in &mut plan.reads {
+        for (reads, (_, fmu)) in plan.reads.iter_mut().zip(&system.components) {
             reads.size_buffers();
+            reads.plan_refresh(|vr| output_feeds_through(fmu.model_description(), vr));
         }
         for writes in &mut plan.writes {
             writes.reals = vec![0.0; writes.real_vrs.len()];
@@ -1225,6 +1264,15 @@ impl Simulation {
         if n > 0 {
             instance.get_real(&reads.real_vrs[..n], &mut reads.reals[..n])?;
         }
+        self.timings.components[index].exchange_s += since(started);
+        self.read_outputs_other_types(index)
+    }
+
+    /// The Integer, Boolean and String outputs of component `index`.
+    fn read_outputs_other_types(&mut self, index: usize) -> Result<(), FmuError> {
+        let started = self.clock();
+        let reads = &mut self.plan.reads[index];
+        let instance = &mut self.instances[index];
         if !reads.integer_vrs.is_empty() {
             instance.get_integer(&reads.integer_vrs, &mut reads.integers)?;
         }
@@ -1236,6 +1284,26 @@ impl Simulation {
         }
         self.timings.components[index].exchange_s += since(started);
         Ok(())
+    }
+
+    /// After new inputs at a recorded point, reads what they may have changed and what was not
+    /// read after the step ([`Reads::refresh`]); the other outputs keep the values read just
+    /// after the step, which the inputs do not move.
+    fn refresh_outputs(&mut self, index: usize) -> Result<(), FmuError> {
+        let reads = &self.plan.reads[index];
+        if reads.refresh.len() == reads.real_vrs.len() {
+            return self.read_outputs(index, true);
+        }
+        let started = self.clock();
+        let reads = &mut self.plan.reads[index];
+        if !reads.refresh.is_empty() {
+            self.instances[index].get_real(&reads.refresh_vrs, &mut reads.refreshed)?;
+            for (&i, &x) in reads.refresh.iter().zip(&reads.refreshed) {
+                reads.reals[i] = x;
+            }
+        }
+        self.timings.components[index].exchange_s += since(started);
+        self.read_outputs_other_types(index)
     }
 
     fn write_inputs(&mut self, index: usize) -> Result<(), FmuError> {
@@ -1770,7 +1838,7 @@ impl Simulation {
                 self.write_inputs(i)?;
                 if recorded {
                     // outputs that depend on the new inputs (a model updates them on fmi2SetReal)
-                    self.read_outputs(i, true)?;
+                    self.refresh_outputs(i)?;
                 }
             }
         }
