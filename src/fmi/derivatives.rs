@@ -94,6 +94,32 @@ impl InputDerivatives {
         }
     }
 
+    /// The Taylor weights `tau^k / k!`, k = 1..=the highest order set, into `weights` (room for
+    /// `max_order`), computed once for every slot evaluated at the same `tau` by
+    /// [`InputDerivatives::value_with`]; the number of weights.
+    pub(crate) fn weights(&self, tau: f64, weights: &mut [f64]) -> usize {
+        let mut term = 1.0;
+        for (k, w) in weights.iter_mut().take(self.top).enumerate() {
+            // As in [`taylor`], so that both give the same bits.
+            term *= tau / (k + 1) as f64;
+            *w = term;
+        }
+        self.top
+    }
+
+    /// As [`InputDerivatives::value`], from the weights of [`InputDerivatives::weights`] at the
+    /// same `tau`: `x0 + sum_k d[k] w[k]`, the same sum in the same order.
+    pub(crate) fn value_with(&self, slot: usize, x0: f64, weights: &[f64]) -> f64 {
+        if !self.any {
+            return x0;
+        }
+        let mut sum = x0;
+        for (d, w) in self.values[slot].iter().zip(weights) {
+            sum += d * w;
+        }
+        sum
+    }
+
     /// Forget every derivative (zero-order hold until new ones are set).
     pub(crate) fn clear(&mut self) {
         if self.any {

@@ -640,12 +640,16 @@ fn interpolated_loads(
     derivatives: &InputDerivatives,
     tau: f64,
 ) {
+    // The powers of tau once for the 20 loads (a division per order, not per load and order).
+    let mut weights = [0.0; LocomotiveTrack::INPUT_DERIVATIVE_ORDER];
+    let orders = derivatives.weights(tau, &mut weights);
+    let weights = &weights[..orders];
     for (k, (load, input)) in loads.iter_mut().zip(inputs).enumerate() {
         let mut input = *input;
         for local in 0..LOAD_INPUTS {
             let x0 = *input_field(&mut input, local as u32).unwrap_or(&mut 0.0);
             if let Some(field) = input_field(load, local as u32) {
-                *field = derivatives.value(k * LOAD_INPUTS + local, x0, tau);
+                *field = derivatives.value_with(k * LOAD_INPUTS + local, x0, weights);
             }
         }
     }
