@@ -169,15 +169,11 @@ fn wrong_type(v: &Variable, kind: VarType) -> String {
     )
 }
 
-/// Whether the instance is before the end of initialisation (what may be set depends on it).
-fn initializing<M: FmuModel>(inst: &Instance<M>) -> bool {
-    matches!(inst.phase, Phase::Instantiated | Phase::InitializationMode)
-}
-
 /// Check that `vr` of type `kind` may be set now; the variable.
 fn settable<M: FmuModel>(inst: &Instance<M>, vr: u32, kind: VarType) -> Result<&Variable, String> {
     let v = &variable(inst, vr, kind)?.var;
-    if v.settable(initializing(inst)) {
+    let initializing = matches!(inst.phase, Phase::Instantiated | Phase::InitializationMode);
+    if v.settable(initializing) {
         Ok(v)
     } else {
         Err(format!(
@@ -489,20 +485,10 @@ unsafe fn get<M: FmuModel, T>(
             // SAFETY: `vr` and `value` point to `nvr` elements (module contract).
             let (vrs, out) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
             prepare_initial_outputs(inst, vrs)?;
-            let initializing = initializing(inst);
-            if inst.checked.find(f, initializing, vrs, &[]).is_some() {
-                for (&r, o) in vrs.iter().zip(out.iter_mut()) {
-                    *o = read(inst, r).map_err(model_err)?;
-                }
-                return Ok(fmi2OK);
-            }
-            let mut positions = Vec::with_capacity(nvr);
             for (&r, o) in vrs.iter().zip(out.iter_mut()) {
                 variable(inst, r, kind)?;
-                positions.push(inst.lookup.find(r).unwrap_or(usize::MAX));
                 *o = read(inst, r).map_err(model_err)?;
             }
-            inst.checked.remember(f, initializing, vrs, &[], positions);
             Ok(fmi2OK)
         },
     )
@@ -530,22 +516,10 @@ unsafe fn set<M: FmuModel, T: Copy>(
         |inst| {
             // SAFETY: `vr` and `value` point to `nvr` elements (module contract).
             let (vrs, vals) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
-            let initializing = initializing(inst);
-            if let Some(positions) = inst.checked.find(f, initializing, vrs, &[]) {
-                for (&i, &v) in positions.iter().zip(vals) {
-                    if let Some(why) = refuse(&inst.vars[i].var, v) {
-                        return Err(why);
-                    }
+            for (&r, &v) in vrs.iter().zip(vals) {
+                if let Some(why) = refuse(settable(inst, r, kind)?, v) {
+                    return Err(why);
                 }
-            } else {
-                let mut positions = Vec::with_capacity(nvr);
-                for (&r, &v) in vrs.iter().zip(vals) {
-                    if let Some(why) = refuse(settable(inst, r, kind)?, v) {
-                        return Err(why);
-                    }
-                    positions.push(inst.lookup.find(r).unwrap_or(usize::MAX));
-                }
-                inst.checked.remember(f, initializing, vrs, &[], positions);
             }
             for (&r, &v) in vrs.iter().zip(vals) {
                 write(inst, r, v).map_err(model_err)?;
@@ -957,16 +931,8 @@ pub unsafe fn fmi2SetRealInputDerivatives<M: FmuModel>(
                     slice(value, n, "value")?,
                 )
             };
-            let f = FnId::SetRealInputDerivatives;
-            let initializing = initializing(inst);
-            if inst.checked.find(f, initializing, vrs, orders).is_none() {
-                for (&r, &k) in vrs.iter().zip(orders) {
-                    derivative_variable(inst, r, Causality::Input, k)?;
-                }
-                inst.checked
-                    .remember(f, initializing, vrs, orders, Vec::new());
-            }
             for ((&r, &k), &x) in vrs.iter().zip(orders).zip(values) {
+                derivative_variable(inst, r, Causality::Input, k)?;
                 inst.model
                     .set_real_input_derivative(r, k as u32, x)
                     .map_err(model_err)?;
@@ -1004,22 +970,14 @@ pub unsafe fn fmi2GetRealOutputDerivatives<M: FmuModel>(
                     slice_mut(value, n, "value")?,
                 )
             };
-            let f = FnId::GetRealOutputDerivatives;
-            let initializing = initializing(inst);
-            if inst.checked.find(f, initializing, vrs, orders).is_none() {
-                for (&r, &k) in vrs.iter().zip(orders) {
-                    derivative_variable(inst, r, Causality::Output, k)?;
-                    if k as u32 > M::MAX_OUTPUT_DERIVATIVE_ORDER {
-                        return Err(format!(
-                            "order {k} of value reference {r}: beyond maxOutputDerivativeOrder = {}",
-                            M::MAX_OUTPUT_DERIVATIVE_ORDER
-                        ));
-                    }
-                }
-                inst.checked
-                    .remember(f, initializing, vrs, orders, Vec::new());
-            }
             for ((&r, &k), o) in vrs.iter().zip(orders).zip(out.iter_mut()) {
+                derivative_variable(inst, r, Causality::Output, k)?;
+                if k as u32 > M::MAX_OUTPUT_DERIVATIVE_ORDER {
+                    return Err(format!(
+                        "order {k} of value reference {r}: beyond maxOutputDerivativeOrder = {}",
+                        M::MAX_OUTPUT_DERIVATIVE_ORDER
+                    ));
+                }
                 *o = inst
                     .model
                     .get_real_output_derivative(r, k as u32)
@@ -1110,7 +1068,9 @@ pub unsafe fn fmi2DoStep<M: FmuModel>(
         match inst.model.do_step(from, target - from, &mut sink) {
             Ok(()) => {
                 inst.time = target;
-                match non_finite_output(&inst.vars, |vr| inst.model.get_real(vr).ok()) {
+                match non_finite_output(&inst.vars, &inst.real_outputs, |vr| {
+                    inst.model.get_real(vr).ok()
+                }) {
                     None => Ok(fmi2OK),
                     Some((name, x)) => Err(format!(
                         "output {name} = {x} after the step to {target} s: the model's state is not finite"

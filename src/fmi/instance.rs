@@ -8,7 +8,7 @@ use super::limits::MAX_STEP_VR;
 use super::logging::Logger;
 use super::model::{FmuModel, ModelError};
 use super::serialize::Snapshot;
-use super::state_machine::{FnId, Phase};
+use super::state_machine::Phase;
 use super::variables::{Lookup, ResolvedVariable};
 
 /// Marks a live instance (`"LGFMI2IN"`), so that a stray or freed component pointer is likely to
@@ -43,82 +43,15 @@ pub(crate) struct Instance<M: FmuModel> {
     pub states: HashSet<usize>,
     /// The strings returned by the last fmi2GetString (valid until the next call).
     pub strings: Vec<CString>,
-    /// Reference lists accepted before (see [`CheckedCalls`]).
-    pub checked: CheckedCalls,
-}
-
-/// Most reference lists [`CheckedCalls`] keeps (a master reads or writes a few lists per step).
-const CHECKED_LISTS: usize = 16;
-
-/// The value-reference lists (with their derivative orders) that calls of the getters, setters
-/// and derivative functions were accepted for, and the positions of their variables in the
-/// table: a master passes the same few arrays at every step, and what was checked for them
-/// (known reference, type, causality, order, settable in this state) holds again, so only the
-/// values are checked on the next calls. Kept per instance (no global state); the oldest list
-/// gives way when [`CHECKED_LISTS`] are kept.
-#[derive(Debug, Default)]
-pub(crate) struct CheckedCalls {
-    lists: Vec<CheckedList>,
-    next: usize,
-}
-
-#[derive(Debug)]
-struct CheckedList {
-    f: FnId,
-    initializing: bool,
-    vrs: Vec<u32>,
-    orders: Vec<i32>,
-    positions: Vec<usize>,
-}
-
-impl CheckedCalls {
-    /// The positions in the variable table of `vrs` if a call of `f` was accepted for exactly
-    /// these references and `orders` in the same kind of state.
-    pub(crate) fn find(
-        &self,
-        f: FnId,
-        initializing: bool,
-        vrs: &[u32],
-        orders: &[i32],
-    ) -> Option<&[usize]> {
-        self.lists
-            .iter()
-            .find(|l| {
-                l.f == f && l.initializing == initializing && l.vrs == vrs && l.orders == orders
-            })
-            .map(|l| l.positions.as_slice())
-    }
-
-    /// Remember that a call of `f` was accepted for `vrs` and `orders`, whose variables are at
-    /// `positions`.
-    pub(crate) fn remember(
-        &mut self,
-        f: FnId,
-        initializing: bool,
-        vrs: &[u32],
-        orders: &[i32],
-        positions: Vec<usize>,
-    ) {
-        let list = CheckedList {
-            f,
-            initializing,
-            vrs: vrs.to_vec(),
-            orders: orders.to_vec(),
-            positions,
-        };
-        if self.lists.len() < CHECKED_LISTS {
-            self.lists.push(list);
-        } else {
-            self.lists[self.next] = list;
-            self.next = (self.next + 1) % CHECKED_LISTS;
-        }
-    }
+    /// Positions in `vars` of the Real outputs, checked for finite values after every step.
+    pub real_outputs: Vec<usize>,
 }
 
 impl<M: FmuModel> Instance<M> {
     /// A new instance in the instantiated state with the model's defaults.
     pub(crate) fn new(logger: Logger, vars: Vec<ResolvedVariable>, guid: String) -> Self {
         let lookup = Lookup::new(&vars);
+        let real_outputs = super::limits::real_outputs(&vars);
         Self {
             magic: INSTANCE_MAGIC,
             model: M::new(),
@@ -133,7 +66,7 @@ impl<M: FmuModel> Instance<M> {
             guid,
             states: HashSet::new(),
             strings: Vec::new(),
-            checked: CheckedCalls::default(),
+            real_outputs,
         }
     }
 

@@ -71,17 +71,28 @@ pub(crate) fn refuse_real(v: &Variable, x: f64) -> Option<String> {
     None
 }
 
-/// The first non-finite Real output of `vars` according to `read`, as (name, value).
-pub(crate) fn non_finite_output(
-    vars: &[ResolvedVariable],
-    mut read: impl FnMut(u32) -> Option<f64>,
-) -> Option<(String, f64)> {
+/// The positions in `vars` of the Real outputs (what [`non_finite_output`] reads after every
+/// step: found once, not by a pass over the whole table at each step).
+pub(crate) fn real_outputs(vars: &[ResolvedVariable]) -> Vec<usize> {
     vars.iter()
-        .filter(|r| {
+        .enumerate()
+        .filter(|(_, r)| {
             r.var.class.causality == Causality::Output && r.var.class.var_type == VarType::Real
         })
-        .find_map(|r| {
-            let x = read(r.var.vr)?;
-            (!x.is_finite()).then(|| (r.var.name.clone(), x))
-        })
+        .map(|(i, _)| i)
+        .collect()
+}
+
+/// The first non-finite of the Real outputs at `outputs` (positions in `vars`, from
+/// [`real_outputs`]) according to `read`, as (name, value).
+pub(crate) fn non_finite_output(
+    vars: &[ResolvedVariable],
+    outputs: &[usize],
+    mut read: impl FnMut(u32) -> Option<f64>,
+) -> Option<(String, f64)> {
+    outputs.iter().find_map(|&i| {
+        let r = &vars[i];
+        let x = read(r.var.vr)?;
+        (!x.is_finite()).then(|| (r.var.name.clone(), x))
+    })
 }

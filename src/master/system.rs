@@ -810,8 +810,7 @@ impl System {
             zero_inputs: zero,
         };
         if config.algorithm == Algorithm::Interpolated {
-            sim.interpolation =
-                Interpolation::new(self, &sim.plan, config.derivative_order_limit)?;
+            sim.interpolation = Interpolation::new(self, &sim.plan, config.derivative_order_limit)?;
         }
         // The zero start (fmpy's simulate_ssp) exchanges nothing in Initialization Mode.
         let waves = if zero {
@@ -963,7 +962,12 @@ fn output_feeds_through(md: &super::ModelDescription, vr: u32) -> bool {
     else {
         return true;
     };
-    let Some(unknown) = md.model_structure.outputs.iter().find(|u| u.index == position + 1) else {
+    let Some(unknown) = md
+        .model_structure
+        .outputs
+        .iter()
+        .find(|u| u.index == position + 1)
+    else {
         return true;
     };
     unknown.dependencies.as_ref().is_none_or(|deps| {
