@@ -27,10 +27,11 @@ use std::path::PathBuf;
 use std::sync::OnceLock;
 
 use locogear::cosim::{
-    COMPARED_CHANNELS, CosimControl, CosimOptions, PointComparison, compare_channels, run_cosim,
-    run_cosim_into, standalone_same_output,
+    COMPARED_CHANNELS, CosimControl, CosimOptions, PointComparison, compare_channels,
+    output_polynomial_degree, run_cosim, run_cosim_into, standalone_same_output,
 };
-use locogear::master::Algorithm;
+use locogear::master::ssp::SspPackage;
+use locogear::master::{Algorithm, RunConfig, Value, VarRef};
 use locogear::signal::decimate::Decimator;
 use locogear::simulate::{ChannelSink, Channels, Scenario, main_channel_stats, run_scenario};
 
@@ -180,6 +181,47 @@ fn default_algorithm_reproduces_the_standalone_signals_point_by_point() {
             assert!(x.e < 0.01, "H = {step:e} s: {} e = {:.3e}", x.channel, x.e);
         }
     }
+}
+
+#[test]
+fn asking_the_drives_no_derivative_above_their_polynomial_degree_changes_nothing() {
+    // A drive's output derivatives are those of the polynomial through its sub-step values
+    // (docs/cosimulation.md): degree = sub-steps per communication step, zero above. The
+    // interpolated master asks only up to that degree; asking every declared order (8) must give
+    // the same run to the bit.
+    let package = SspPackage::open(&ssp()).unwrap();
+    let mut system = package.load_system().unwrap();
+    let internal = Scenario::default().step_s;
+    assert_eq!(output_polynomial_degree(&system, internal), Some(1));
+    let step = 4.0 * internal;
+    assert_eq!(output_polynomial_degree(&system, step), Some(4));
+    let run = |system: &locogear::master::System, limit: Option<usize>| {
+        let mut config = RunConfig::new(0.02, step, Algorithm::Interpolated);
+        config.derivative_order_limit = limit;
+        system.run(&config).unwrap().recording
+    };
+    let all_orders = run(&system, None);
+    let limited = run(&system, output_polynomial_degree(&system, step));
+    assert!(!all_orders.channels.is_empty());
+    for (a, b) in all_orders.channels.iter().zip(&limited.channels) {
+        assert_eq!(a.values, b.values, "{}", a.var);
+    }
+    // One order less than the degree is a different run: the limit is not a no-op.
+    let short = run(&system, Some(3));
+    let moved = all_orders
+        .channels
+        .iter()
+        .zip(&short.channels)
+        .any(|(a, b)| a.values != b.values);
+    assert!(moved, "order 3 of 4 gave the same run");
+    // A drive that sub-steps finer raises the degree.
+    system
+        .set_start(
+            VarRef::new("drive2", "internal_step"),
+            Value::Real(internal / 2.0),
+        )
+        .unwrap();
+    assert_eq!(output_polynomial_degree(&system, step), Some(8));
 }
 
 #[test]

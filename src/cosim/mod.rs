@@ -27,6 +27,6 @@ pub use general::{Column, SystemRunOptions, SystemRunSummary, run_system};
 pub use locomotive_ssp::locomotive_system;
 pub use run::{
     ComponentIo, CosimControl, CosimError, CosimOptions, CosimResult, CosimRun, CosimSummary,
-    locomotive_view, run_cosim, run_cosim_into, run_cosim_into_with_points, run_cosim_recording_io,
-    run_cosim_with,
+    locomotive_view, output_polynomial_degree, run_cosim, run_cosim_into,
+    run_cosim_into_with_points, run_cosim_recording_io, run_cosim_with,
 };

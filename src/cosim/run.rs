@@ -468,7 +468,7 @@ pub fn run_cosim_into_with_points(
 /// drive's `internal_step` is the one the run sets (the last start value given for it, else its
 /// modelDescription start). None (no limit) when a component is of another kind or a step
 /// cannot be read.
-pub(crate) fn output_polynomial_degree(system: &System, step_s: f64) -> Option<usize> {
+pub fn output_polynomial_degree(system: &System, step_s: f64) -> Option<usize> {
     let internal_step = gt::parameter_name(gt::VR_INTERNAL_STEP);
     let mut degree = 1;
     for name in system.component_names() {

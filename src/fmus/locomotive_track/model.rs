@@ -86,11 +86,13 @@ struct Run {
     start_position_m: f64,
     /// Furthest position the leading wheelset may reach (m).
     end_position_m: f64,
-    /// Per drive: its inputs at the current state and their derivatives of orders 1 and 2 (a
-    /// cache of [`Run::drive_images`], cleared whenever the state or the accelerations change;
-    /// read in place: the outputs and their derivatives are read about 120 times a step, and each
-    /// read copies one entry, not the whole table of about 1 KB).
-    images: std::cell::OnceCell<[[DriveInputs; 3]; AXLES]>,
+    /// Per drive: its inputs at the current state (a cache of [`Run::drive_images`], cleared
+    /// whenever the state changes; read in place: the outputs and their derivatives are read
+    /// about 120 times a step, and each read copies one entry, not the whole table).
+    images: std::cell::OnceCell<[DriveInputs; AXLES]>,
+    /// Their derivatives of orders 1 and 2, cleared also when only the accelerations change (new
+    /// inputs at the same state), which leaves the inputs themselves as they are.
+    image_rates: std::cell::OnceCell<[[DriveInputs; 2]; AXLES]>,
 }
 
 /// What of the running state is not rebuilt from the parameters.
@@ -252,6 +254,7 @@ impl Run {
             start_position_m,
             end_position_m,
             images: std::cell::OnceCell::new(),
+            image_rates: std::cell::OnceCell::new(),
         })
     }
 
@@ -332,6 +335,7 @@ impl Run {
             window_shifts,
         } = &mut self.saved;
         self.images = std::cell::OnceCell::new();
+        self.image_rates = std::cell::OnceCell::new();
         let system = &mut self.system;
         for (d, input) in system.drive_loads.iter_mut().zip(inputs) {
             *d = DriveLoads {
@@ -400,6 +404,7 @@ impl Run {
         }
         zhai.set_time(t0 + h);
         self.images = std::cell::OnceCell::new();
+        self.image_rates = std::cell::OnceCell::new();
         Ok(())
     }
 
@@ -418,7 +423,8 @@ impl Run {
             .update_accelerations(system, |sys, u, v, a| sys.refresh_drive_loads(u, v, a))
             .map_err(step_failure)?;
         self.saved.inputs_changed = false;
-        self.images = std::cell::OnceCell::new();
+        // The state is the same: only the rates of the drive inputs move.
+        self.image_rates = std::cell::OnceCell::new();
         Ok(())
     }
 
@@ -430,20 +436,31 @@ impl Run {
     }
 
     fn drive_image(&self, k: usize, order: usize) -> DriveInputs {
-        self.images.get_or_init(|| self.compute_images())[k][order]
+        if order == 0 {
+            self.images.get_or_init(|| self.compute_images())[k]
+        } else {
+            self.image_rates.get_or_init(|| self.compute_image_rates())[k][order - 1]
+        }
     }
 
-    /// Every drive's inputs and their first and second derivatives (see [`Run::drive_images`]).
-    fn compute_images(&self) -> [[DriveInputs; 3]; AXLES] {
+    /// Every drive's inputs (see [`Run::drive_images`]).
+    fn compute_images(&self) -> [DriveInputs; AXLES] {
         let z = &self.saved.zhai;
-        let (u, v, a, previous) = (z.u(), z.v(), z.a(), z.a_prev());
+        let vehicle = self.system.core.vehicle();
+        let b = BODY_DOFS;
+        std::array::from_fn(|j| vehicle.drive_inputs(j, &z.u()[..b], &z.v()[..b], 0.0))
+    }
+
+    /// Every drive's input rates of orders 1 and 2 (see [`Run::drive_images`]).
+    fn compute_image_rates(&self) -> [[DriveInputs; 2]; AXLES] {
+        let z = &self.saved.zhai;
+        let (v, a, previous) = (z.v(), z.a(), z.a_prev());
         let dt = z.step_size();
         let jerk: [f64; BODY_DOFS] = std::array::from_fn(|i| (a[i] - previous[i]) / dt);
         let vehicle = self.system.core.vehicle();
         let b = BODY_DOFS;
         std::array::from_fn(|j| {
             [
-                vehicle.drive_inputs(j, &u[..b], &v[..b], 0.0),
                 vehicle.drive_inputs(j, &v[..b], &a[..b], 0.0),
                 vehicle.drive_inputs(j, &a[..b], &jerk, 0.0),
             ]
