@@ -33,6 +33,10 @@ pub struct InputDerivatives {
     /// Per input slot: derivatives of orders 1..=max_order (zeros when not set).
     values: Vec<Vec<f64>>,
     any: bool,
+    /// The highest order set since the last [`InputDerivatives::clear`] (0: none): the Taylor
+    /// sums stop there, the orders above being zero.
+    #[serde(default)]
+    top: usize,
 }
 
 impl InputDerivatives {
@@ -42,6 +46,7 @@ impl InputDerivatives {
             max_order,
             values: vec![vec![0.0; max_order]; inputs],
             any: false,
+            top: 0,
         }
     }
 
@@ -64,6 +69,7 @@ impl InputDerivatives {
             .ok_or_else(|| format!("input slot {slot} out of range"))?;
         row[order - 1] = value;
         self.any = true;
+        self.top = self.top.max(order);
         Ok(())
     }
 
@@ -77,22 +83,51 @@ impl InputDerivatives {
         &self.values[slot]
     }
 
-    /// Input slot `slot` with value `x0` at the communication point, `tau` s later.
+    /// Input slot `slot` with value `x0` at the communication point, `tau` s later (the Taylor
+    /// sum up to the highest order set: the same value as over every order, whose terms above
+    /// are zero).
     pub fn value(&self, slot: usize, x0: f64, tau: f64) -> f64 {
         if self.any {
-            taylor(x0, &self.values[slot], tau)
+            taylor(x0, &self.values[slot][..self.top], tau)
         } else {
             x0
         }
+    }
+
+    /// The Taylor weights `tau^k / k!`, k = 1..=the highest order set, into `weights` (room for
+    /// `max_order`), computed once for every slot evaluated at the same `tau` by
+    /// [`InputDerivatives::value_with`]; the number of weights.
+    pub(crate) fn weights(&self, tau: f64, weights: &mut [f64]) -> usize {
+        let mut term = 1.0;
+        for (k, w) in weights.iter_mut().take(self.top).enumerate() {
+            // As in [`taylor`], so that both give the same bits.
+            term *= tau / (k + 1) as f64;
+            *w = term;
+        }
+        self.top
+    }
+
+    /// As [`InputDerivatives::value`], from the weights of [`InputDerivatives::weights`] at the
+    /// same `tau`: `x0 + sum_k d[k] w[k]`, the same sum in the same order.
+    pub(crate) fn value_with(&self, slot: usize, x0: f64, weights: &[f64]) -> f64 {
+        if !self.any {
+            return x0;
+        }
+        let mut sum = x0;
+        for (d, w) in self.values[slot].iter().zip(weights) {
+            sum += d * w;
+        }
+        sum
     }
 
     /// Forget every derivative (zero-order hold until new ones are set).
     pub(crate) fn clear(&mut self) {
         if self.any {
             for row in &mut self.values {
-                row.fill(0.0);
+                row[..self.top].fill(0.0);
             }
             self.any = false;
+            self.top = 0;
         }
     }
 }

@@ -1068,7 +1068,9 @@ pub unsafe fn fmi2DoStep<M: FmuModel>(
         match inst.model.do_step(from, target - from, &mut sink) {
             Ok(()) => {
                 inst.time = target;
-                match non_finite_output(&inst.vars, |vr| inst.model.get_real(vr).ok()) {
+                match non_finite_output(&inst.vars, &inst.real_outputs, |vr| {
+                    inst.model.get_real(vr).ok()
+                }) {
                     None => Ok(fmi2OK),
                     Some((name, x)) => Err(format!(
                         "output {name} = {x} after the step to {target} s: the model's state is not finite"

@@ -43,12 +43,15 @@ pub(crate) struct Instance<M: FmuModel> {
     pub states: HashSet<usize>,
     /// The strings returned by the last fmi2GetString (valid until the next call).
     pub strings: Vec<CString>,
+    /// Positions in `vars` of the Real outputs, checked for finite values after every step.
+    pub real_outputs: Vec<usize>,
 }
 
 impl<M: FmuModel> Instance<M> {
     /// A new instance in the instantiated state with the model's defaults.
     pub(crate) fn new(logger: Logger, vars: Vec<ResolvedVariable>, guid: String) -> Self {
         let lookup = Lookup::new(&vars);
+        let real_outputs = super::limits::real_outputs(&vars);
         Self {
             magic: INSTANCE_MAGIC,
             model: M::new(),
@@ -63,6 +66,7 @@ impl<M: FmuModel> Instance<M> {
             guid,
             states: HashSet::new(),
             strings: Vec::new(),
+            real_outputs,
         }
     }
 

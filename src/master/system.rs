@@ -211,6 +211,14 @@ pub struct RunConfig {
     pub record_every: usize,
     /// What the connected inputs hold at the first step.
     pub initial_inputs: InitialInputs,
+    /// [`Algorithm::Interpolated`]: the highest derivative order asked of a leader's outputs and
+    /// set on its followers' inputs (`None`: the leader's maxOutputDerivativeOrder; the
+    /// followers' own output derivatives fed to the leaders keep their declared order). A leader
+    /// whose outputs follow a polynomial of degree `d` over each step (GearTransmission: the
+    /// polynomial through its sub-step values, `d` = sub-steps per communication step,
+    /// docs/cosimulation.md) reports zero above order `d`: a limit of `d` gives the same run and
+    /// saves the calls and values of the zero orders.
+    pub derivative_order_limit: Option<usize>,
 }
 
 impl RunConfig {
@@ -225,6 +233,7 @@ impl RunConfig {
             instance_options: InstanceOptions::default(),
             record_every: 1,
             initial_inputs: InitialInputs::Exchanged,
+            derivative_order_limit: None,
         }
     }
 
@@ -751,6 +760,13 @@ impl System {
                  the outputs' polynomials, which a zero start does not have)",
             )));
         }
+        if config.derivative_order_limit == Some(0) {
+            return Err(MasterError::Input(InputError::new(
+                "derivative_order_limit",
+                0,
+                "must be at least 1 (order 1 is the least the interpolated algorithm passes)",
+            )));
+        }
         let started = Instant::now();
         let plan = Plan::new(self)?;
         let mut instances = Vec::with_capacity(self.components.len());
@@ -794,7 +810,7 @@ impl System {
             zero_inputs: zero,
         };
         if config.algorithm == Algorithm::Interpolated {
-            sim.interpolation = Interpolation::new(self, &sim.plan)?;
+            sim.interpolation = Interpolation::new(self, &sim.plan, config.derivative_order_limit)?;
         }
         // The zero start (fmpy's simulate_ssp) exchanges nothing in Initialization Mode.
         let waves = if zero {
@@ -936,6 +952,33 @@ pub fn initialization_waves(system: &System) -> Vec<InitializationWave> {
     waves
 }
 
+/// Whether output `vr` of `md` depends on an input at the same instant (its ModelStructure
+/// dependencies name an input; not stated: it may depend on every input).
+fn output_feeds_through(md: &super::ModelDescription, vr: u32) -> bool {
+    let Some(position) = md
+        .variables
+        .iter()
+        .position(|v| v.value_reference == vr && v.class.causality == Causality::Output)
+    else {
+        return true;
+    };
+    let Some(unknown) = md
+        .model_structure
+        .outputs
+        .iter()
+        .find(|u| u.index == position + 1)
+    else {
+        return true;
+    };
+    unknown.dependencies.as_ref().is_none_or(|deps| {
+        deps.iter().any(|&d| {
+            md.variables
+                .get(d.wrapping_sub(1))
+                .is_none_or(|v| v.class.causality == Causality::Input)
+        })
+    })
+}
+
 /// Where a value lives: component index and slot in that component's buffer of its type.
 #[derive(Debug, Clone, Copy)]
 struct Slot {
@@ -959,6 +1002,13 @@ struct Reads {
     booleans: Vec<bool>,
     string_vrs: Vec<u32>,
     strings: Vec<String>,
+    /// What to read again once new inputs are set at a recorded point, after the connected
+    /// outputs were read just after the step: the indices into `real_vrs` of the connected
+    /// outputs that depend on an input (ModelStructure; undeclared dependencies count as
+    /// dependent) and of every recorded-only one; `refresh_vrs` alongside, `refreshed` scratch.
+    refresh: Vec<usize>,
+    refresh_vrs: Vec<u32>,
+    refreshed: Vec<f64>,
 }
 
 impl Reads {
@@ -986,6 +1036,15 @@ impl Reads {
             var_type,
             index,
         }
+    }
+
+    /// Sets `refresh` from `feeds_through(vr)`: whether output `vr` depends on an input.
+    fn plan_refresh(&mut self, feeds_through: impl Fn(u32) -> bool) {
+        self.refresh = (0..self.real_vrs.len())
+            .filter(|&i| i >= self.connected_reals || feeds_through(self.real_vrs[i]))
+            .collect();
+        self.refresh_vrs = self.refresh.iter().map(|&i| self.real_vrs[i]).collect();
+        self.refreshed = vec![0.0; self.refresh.len()];
     }
 
     fn size_buffers(&mut self) {
@@ -1093,8 +1152,9 @@ impl Plan {
                 slot,
             });
         }
-        for reads in &mut plan.reads {
+        for (reads, (_, fmu)) in plan.reads.iter_mut().zip(&system.components) {
             reads.size_buffers();
+            reads.plan_refresh(|vr| output_feeds_through(fmu.model_description(), vr));
         }
         for writes in &mut plan.writes {
             writes.reals = vec![0.0; writes.real_vrs.len()];
@@ -1208,6 +1268,15 @@ impl Simulation {
         if n > 0 {
             instance.get_real(&reads.real_vrs[..n], &mut reads.reals[..n])?;
         }
+        self.timings.components[index].exchange_s += since(started);
+        self.read_outputs_other_types(index)
+    }
+
+    /// The Integer, Boolean and String outputs of component `index`.
+    fn read_outputs_other_types(&mut self, index: usize) -> Result<(), FmuError> {
+        let started = self.clock();
+        let reads = &mut self.plan.reads[index];
+        let instance = &mut self.instances[index];
         if !reads.integer_vrs.is_empty() {
             instance.get_integer(&reads.integer_vrs, &mut reads.integers)?;
         }
@@ -1219,6 +1288,26 @@ impl Simulation {
         }
         self.timings.components[index].exchange_s += since(started);
         Ok(())
+    }
+
+    /// After new inputs at a recorded point, reads what they may have changed and what was not
+    /// read after the step ([`Reads::refresh`]); the other outputs keep the values read just
+    /// after the step, which the inputs do not move.
+    fn refresh_outputs(&mut self, index: usize) -> Result<(), FmuError> {
+        let reads = &self.plan.reads[index];
+        if reads.refresh.len() == reads.real_vrs.len() {
+            return self.read_outputs(index, true);
+        }
+        let started = self.clock();
+        let reads = &mut self.plan.reads[index];
+        if !reads.refresh.is_empty() {
+            self.instances[index].get_real(&reads.refresh_vrs, &mut reads.refreshed)?;
+            for (&i, &x) in reads.refresh.iter().zip(&reads.refreshed) {
+                reads.reals[i] = x;
+            }
+        }
+        self.timings.components[index].exchange_s += since(started);
+        self.read_outputs_other_types(index)
     }
 
     fn write_inputs(&mut self, index: usize) -> Result<(), FmuError> {
@@ -1457,7 +1546,7 @@ struct Interpolation {
 }
 
 impl Interpolation {
-    fn new(system: &System, plan: &Plan) -> Result<Self, MasterError> {
+    fn new(system: &System, plan: &Plan, limit: Option<usize>) -> Result<Self, MasterError> {
         let capabilities: Vec<(usize, bool)> = system
             .components
             .iter()
@@ -1500,7 +1589,7 @@ impl Interpolation {
             if is_leader(i) {
                 this.leaders.push(LeaderOutputs {
                     index: i,
-                    order: *order,
+                    order: limit.map_or(*order, |l| (*order).min(l)),
                     ..Default::default()
                 });
             }
@@ -1673,8 +1762,9 @@ impl Simulation {
         }
         for l in 0..ip.leaders.len() {
             let index = ip.leaders[l].index;
+            // Its connected outputs are read after its new inputs below (the values before them
+            // go to the followers as `values`).
             self.do_step(index, t, h)?;
-            self.read_outputs(index, false)?;
             let started = self.clock();
             let leader = &mut ip.leaders[l];
             let instance = &mut self.instances[index];
@@ -1752,7 +1842,7 @@ impl Simulation {
                 self.write_inputs(i)?;
                 if recorded {
                     // outputs that depend on the new inputs (a model updates them on fmi2SetReal)
-                    self.read_outputs(i, true)?;
+                    self.refresh_outputs(i)?;
                 }
             }
         }
