@@ -212,8 +212,43 @@ impl Scenario {
              (sample_rate_hz = 1 / ({steps} x step))",
             self.sample_rate_hz,
             3.6 * v,
-            1.0 / (steps * self.step_s)
+            rounded_rate_hz(1.0 / (steps * self.step_s))
         ))
+    }
+}
+
+/// A rate `1 / (n step)` for a message, to 12 significant digits: 1 / 8e-5 is 12499.999999999998
+/// in floating point, and the user is told 12500.
+fn rounded_rate_hz(x: f64) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    let scale = 10f64.powi(11 - x.abs().log10().floor() as i32);
+    (x * scale).round() / scale
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_suggested_rate_reads_as_the_whole_number_it_is() {
+        // At 8e-5 s and 2,500 Hz the mesh's third harmonic with sidebands (2.6 kHz at
+        // 100 km/h) needs one step per sample: 1 / 8e-5 s.
+        let s = Scenario {
+            step_s: 8e-5,
+            sample_rate_hz: 2_500.0,
+            ..Scenario::default()
+        };
+        let warning = s
+            .output_rate_warning()
+            .expect("2500 Hz cannot keep the mesh");
+        assert!(
+            warning.contains("at least 12500 Hz (sample_rate_hz = 1 / (1 x step))"),
+            "{warning}"
+        );
+        assert_eq!(rounded_rate_hz(1.0 / 8e-5), 12_500.0);
+        assert_eq!(rounded_rate_hz(1.0 / 3e-5), 33_333.3333333);
     }
 }
 
