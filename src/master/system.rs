@@ -952,33 +952,6 @@ pub fn initialization_waves(system: &System) -> Vec<InitializationWave> {
     waves
 }
 
-/// Whether output `vr` of `md` depends on an input at the same instant (its ModelStructure
-/// dependencies name an input; not stated: it may depend on every input).
-fn output_feeds_through(md: &super::ModelDescription, vr: u32) -> bool {
-    let Some(position) = md
-        .variables
-        .iter()
-        .position(|v| v.value_reference == vr && v.class.causality == Causality::Output)
-    else {
-        return true;
-    };
-    let Some(unknown) = md
-        .model_structure
-        .outputs
-        .iter()
-        .find(|u| u.index == position + 1)
-    else {
-        return true;
-    };
-    unknown.dependencies.as_ref().is_none_or(|deps| {
-        deps.iter().any(|&d| {
-            md.variables
-                .get(d.wrapping_sub(1))
-                .is_none_or(|v| v.class.causality == Causality::Input)
-        })
-    })
-}
-
 /// Where a value lives: component index and slot in that component's buffer of its type.
 #[derive(Debug, Clone, Copy)]
 struct Slot {
@@ -1154,7 +1127,13 @@ impl Plan {
         }
         for (reads, (_, fmu)) in plan.reads.iter_mut().zip(&system.components) {
             reads.size_buffers();
-            reads.plan_refresh(|vr| output_feeds_through(fmu.model_description(), vr));
+            let md = fmu.model_description();
+            reads.plan_refresh(|vr| {
+                md.variables
+                    .iter()
+                    .find(|v| v.value_reference == vr && v.class.causality == Causality::Output)
+                    .is_none_or(|v| order::output_has_feedthrough(md, &v.name))
+            });
         }
         for writes in &mut plan.writes {
             writes.reals = vec![0.0; writes.real_vrs.len()];
