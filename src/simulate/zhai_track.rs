@@ -138,10 +138,7 @@ impl TrackModel for ZhaiTrack {
     ) -> Result<(), InputError> {
         let local = self.local(x_m);
         self.track.locate(&mut self.points, &local)?;
-        for (k, z) in z_out.iter_mut().enumerate() {
-            *z = self.track.rail_displacement_at(&self.points, k, u)?;
-        }
-        Ok(())
+        self.track.rail_displacements_at(&self.points, u, z_out)
     }
 
     fn accelerations(

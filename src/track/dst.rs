@@ -13,6 +13,15 @@
 //! differences of the odd outputs, the antisymmetric part the even ones). The real DFT of length
 //! `n` comes from a complex FFT of `z_m = t_{2m} + i t_{2m+1}` (length `n/2`) by the usual split.
 //!
+//! **Two transforms at once** ([`Dst1::transform_complex`], even `n`): the DST-I is real-linear,
+//! so the transform of `c = x + i w` is `F(x) + i F(w)`. With `t` the fold above applied to `c`
+//! (now complex) and `C_k = sum_j t_j exp(-2 pi i j k / n)` its complex FFT of length `n`, the real
+//! DFTs of the two real folds are `X_k = (C_k + conj C_{n-k}) / 2`, `W_k = (C_k - conj C_{n-k}) / (2 i)`,
+//! and the output rules above become, for both at once, `F_{2k} = i (C_k - C_{n-k}) / 2`,
+//! `F_1 = C_0 / 2`, `F_{2k+1} = F_{2k-1} + (C_k + C_{n-k}) / 2`: no twiddle factors, one FFT of
+//! length `n` instead of two of length `n / 2` with their twiddled unfolds. The factor `1/2` is
+//! applied to `t` (exact, a power of two).
+//!
 //! **Odd `n`**: the odd extension `(0, y_1..y_N, 0, -y_N..-y_1)` of length `2 n` has the DFT
 //! `-2 i F_k`; a complex FFT of length `2 n` is used.
 
@@ -39,6 +48,23 @@ pub struct Dst1 {
     full_out: Vec<f64>,
     /// Even `n`: the folded sequence `t_j`, `j = 0..n`.
     folded: Vec<f64>,
+    /// Even `n`: the complex FFT of length `n` for two transforms at once.
+    pair: Option<PairPlan>,
+    /// Input `x + i w` of [`transform_pair`](Self::transform_pair) (zero-padded).
+    pair_in: Vec<Complex64>,
+    /// Output of [`transform_pair`](Self::transform_pair) before it is split.
+    pair_out: Vec<Complex64>,
+}
+
+/// Even `n`: the plan and buffers of [`Dst1::transform_complex`].
+#[derive(Clone)]
+struct PairPlan {
+    fft: Arc<dyn Fft<f64>>,
+    /// Length `n`.
+    buffer: Vec<Complex64>,
+    scratch: Vec<Complex64>,
+    /// `sin(pi j / n) / 2`, `j = 0..=n/2`.
+    half_sines: Vec<f64>,
 }
 
 impl std::fmt::Debug for Dst1 {
@@ -58,8 +84,19 @@ impl Dst1 {
         let n = n_out + 1;
         let even = n % 2 == 0;
         let fft_len = if even { n / 2 } else { 2 * n };
-        let fft = FftPlanner::new().plan_fft_forward(fft_len);
+        let mut planner = FftPlanner::new();
+        let fft = planner.plan_fft_forward(fft_len);
         let scratch = vec![ZERO; fft.get_inplace_scratch_len()];
+        let pair = even.then(|| {
+            let fft = planner.plan_fft_forward(n);
+            let step = std::f64::consts::PI / n as f64;
+            PairPlan {
+                buffer: vec![ZERO; n],
+                scratch: vec![ZERO; fft.get_inplace_scratch_len()],
+                half_sines: (0..=n / 2).map(|j| 0.5 * (j as f64 * step).sin()).collect(),
+                fft,
+            }
+        });
         let (sines, twiddles, padded) = if even {
             let step = std::f64::consts::PI / n as f64;
             let sines = (0..n).map(|j| (j as f64 * step).sin()).collect();
@@ -80,6 +117,9 @@ impl Dst1 {
             full_out: padded.clone(),
             folded: vec![0.0; n_out + 1],
             padded,
+            pair,
+            pair_in: vec![ZERO; n_out],
+            pair_out: vec![ZERO; n_out],
         }
     }
 
@@ -111,8 +151,74 @@ impl Dst1 {
                 *ow = 0.5 * z.re;
             }
         } else {
-            self.transform(x, out_x);
-            self.transform(w, out_w);
+            let packed = x.iter().chain(std::iter::repeat(&0.0));
+            let packed = packed.zip(w.iter().chain(std::iter::repeat(&0.0)));
+            for (c, (&xk, &wk)) in self.pair_in.iter_mut().zip(packed) {
+                *c = Complex64::new(xk, wk);
+            }
+            let (input, mut output) = (
+                std::mem::take(&mut self.pair_in),
+                std::mem::take(&mut self.pair_out),
+            );
+            self.transform_complex(&input, &mut output);
+            for ((ox, ow), f) in out_x.iter_mut().zip(out_w.iter_mut()).zip(&output) {
+                *ox = f.re;
+                *ow = f.im;
+            }
+            (self.pair_in, self.pair_out) = (input, output);
+        }
+    }
+
+    /// Two transforms packed as one complex sequence: `out[k-1] = sum_j c[j-1] sin(pi j k / n)`
+    /// for `c = x + i w`, i.e. `F(x) + i F(w)` (see the module notes). Both slices have length `N`.
+    pub(crate) fn transform_complex(&mut self, c: &[Complex64], out: &mut [Complex64]) {
+        let n_out = self.n_out;
+        assert!(
+            c.len() == n_out && out.len() == n_out,
+            "DST-I of size {n_out}: input {} and output {} values",
+            c.len(),
+            out.len()
+        );
+        let Some(plan) = &mut self.pair else {
+            // Odd n: the odd extension of c; its DFT is -2 i F, so F = (i / 2) Z.
+            let m = self.buffer.len();
+            self.buffer.fill(ZERO);
+            for (k, &ck) in c.iter().enumerate() {
+                self.buffer[k + 1] = ck;
+                self.buffer[m - k - 1] = -ck;
+            }
+            self.fft
+                .process_with_scratch(&mut self.buffer, &mut self.scratch);
+            for (o, z) in out.iter_mut().zip(&self.buffer[1..]) {
+                *o = Complex64::new(-0.5 * z.im, 0.5 * z.re);
+            }
+            return;
+        };
+        let buf = &mut plan.buffer;
+        let n = buf.len();
+        let h = n / 2;
+        let hs = &plan.half_sines[..=h];
+        // t_j / 2 = (s_j / 2) (c_j + c_{n-j}) + (c_j - c_{n-j}) / 4, t_{n-j} / 2 likewise with
+        // the difference subtracted; t_0 = 0, t_h / 2 = c_h.
+        buf[0] = ZERO;
+        buf[h] = c[h - 1];
+        for j in 1..h {
+            let (a, b) = (c[j - 1], c[n - 1 - j]);
+            let (sum, diff) = ((a + b) * hs[j], (a - b) * 0.25);
+            buf[j] = sum + diff;
+            buf[n - j] = sum - diff;
+        }
+        plan.fft.process_with_scratch(buf, &mut plan.scratch);
+        // F_1 = C_0 / 2, F_{2k} = i (C_k - C_{n-k}) / 2, F_{2k+1} = F_{2k-1} + (C_k + C_{n-k}) / 2
+        // (the halves are in C already).
+        let mut odd = buf[0];
+        out[0] = odd;
+        for k in 1..h {
+            let (a, b) = (buf[k], buf[n - k]);
+            let d = a - b;
+            out[2 * k - 1] = Complex64::new(-d.im, d.re);
+            odd += a + b;
+            out[2 * k] = odd;
         }
     }
 

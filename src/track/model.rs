@@ -3,6 +3,7 @@
 use std::f64::consts::PI;
 use std::ops::Range;
 
+use rustfft::num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
 use super::TrackParams;
@@ -49,8 +50,12 @@ fn add_shear(z: &[f64], v: &[f64], k: f64, c: f64, out: &mut [f64]) {
         out[i] -= k * (2.0 * z[i] - zl - at(z, i + 1)) + c * (2.0 * v[i] - vl - at(v, i + 1));
     }
     if n > 2 {
-        for ((o, zw), vw) in out[1..n - 1].iter_mut().zip(z.windows(3)).zip(v.windows(3)) {
-            *o -= k * (2.0 * zw[1] - zw[0] - zw[2]) + c * (2.0 * vw[1] - vw[0] - vw[2]);
+        // Shifted slices rather than `windows(3)`: contiguous loads, so the loop vectorises.
+        let zs = z.iter().zip(&z[1..]).zip(&z[2..]);
+        let vs = v.iter().zip(&v[1..]).zip(&v[2..]);
+        for (o, (((&zl, &zc), &zr), ((&vl, &vc), &vr))) in out[1..n - 1].iter_mut().zip(zs.zip(vs))
+        {
+            *o -= k * (2.0 * zc - zl - zr) + c * (2.0 * vc - vl - vr);
         }
     }
 }
@@ -83,14 +88,12 @@ pub struct Track {
     /// `omega_k^2 = (EI / m_r) (k pi / l)^4`, the free rail modal stiffnesses \[1/s^2\].
     modal_stiffness: Vec<f64>,
     dst: Dst1,
-    /// Scratch: `k_p q_k + c_p dq_k` (rail modes).
-    modal_mix: Vec<f64>,
-    /// Scratch: `k_p z_s,i + c_p dz_s,i` (sleepers).
-    sleeper_mix: Vec<f64>,
-    /// Scratch: `k_p z_r(x_i) + c_p dz_r(x_i) / scale` at the sleepers (DST of `modal_mix`).
-    rail_mix: Vec<f64>,
-    /// Scratch: DST of `sleeper_mix`.
-    projection: Vec<f64>,
+    /// Scratch, both DST inputs packed as `re + i im` (entry `i < N_s`): re `k_p q_k + c_p dq_k`
+    /// (rail modes, zero beyond `N_M`), im `k_p z_s,i + c_p dz_s,i` (sleepers).
+    mix: Vec<Complex64>,
+    /// Scratch: DST of `mix`: re `(k_p z_r(x_i) + c_p dz_r(x_i)) / scale` at the sleepers, im
+    /// the projection of the sleepers' part of the pad forces on the modes.
+    mix_dst: Vec<Complex64>,
 }
 
 impl Track {
@@ -133,10 +136,8 @@ impl Track {
             shape_scale: (2.0 / (m_r * length_m)).sqrt(),
             modal_stiffness,
             dst: Dst1::new(n_sleepers),
-            modal_mix: vec![0.0; n_modes],
-            sleeper_mix: vec![0.0; n_sleepers],
-            rail_mix: vec![0.0; n_sleepers],
-            projection: vec![0.0; n_sleepers],
+            mix: vec![Complex64::new(0.0, 0.0); n_sleepers],
+            mix_dst: vec![Complex64::new(0.0, 0.0); n_sleepers],
         })
     }
 
@@ -337,23 +338,27 @@ impl Track {
         // and by the discrete orthogonality of the sines (sum_i Z_k(x_i) Z_l(x_i) = delta_kl
         // scale^2 (N_s + 1) / 2 for k, l <= N_s) its projection is
         // sum_i F_rs,i Z_k(x_i) = scale^2 (N_s + 1)/2 (k_p q_k + c_p dq_k) - scale DST(s)_k.
-        // Two independent DST-Is per evaluation.
-        for ((m, &qk), &vk) in self.modal_mix.iter_mut().zip(q).zip(dq) {
-            *m = kp * qk + cp * vk;
+        // Two independent DST-Is per evaluation, done as one transform of `mix = modal + i sleeper`.
+        let (modal_part, beyond) = self.mix.split_at_mut(nm);
+        for ((m, &qk), (&vk, (&z, &vz))) in modal_part
+            .iter_mut()
+            .zip(q)
+            .zip(dq.iter().zip(zs.iter().zip(dzs)))
+        {
+            *m = Complex64::new(kp * qk + cp * vk, kp * z + cp * vz);
         }
-        for ((m, &z), &vz) in self.sleeper_mix.iter_mut().zip(zs).zip(dzs) {
-            *m = kp * z + cp * vz;
+        for ((m, &z), &vz) in beyond.iter_mut().zip(&zs[nm..]).zip(&dzs[nm..]) {
+            *m = Complex64::new(0.0, kp * z + cp * vz);
         }
-        self.dst.transform(&self.modal_mix, &mut self.rail_mix);
-        self.dst.transform(&self.sleeper_mix, &mut self.projection);
+        self.dst.transform_complex(&self.mix, &mut self.mix_dst);
 
         let sleepers = zs.iter().zip(dzs).zip(zb.iter().zip(dzb));
-        let pads = self.rail_mix.iter().zip(&self.sleeper_mix);
-        for ((((&zs, &vs), (&zb, &vb)), (&r, &s)), (a_s, a_b)) in sleepers
+        let pads = self.mix_dst.iter().zip(&self.mix);
+        for ((((&zs, &vs), (&zb, &vb)), (r, s)), (a_s, a_b)) in sleepers
             .zip(pads)
             .zip(out_s.iter_mut().zip(out_b.iter_mut()))
         {
-            let f_rs = scale * r - s;
+            let f_rs = scale * r.re - s.im;
             let f_sb = kb * (zs - zb) + cb * (vs - vb);
             let f_bf = kf * zb + cf * vb;
             *a_s = (f_rs - f_sb) * inv_ms;
@@ -364,10 +369,8 @@ impl Track {
         }
         let self_projection = scale * scale * (ns + 1) as f64 / 2.0;
         let rail = out_q.iter_mut().zip(&self.modal_stiffness).zip(q);
-        for (((a_q, &w2), &qk), (&m, &proj)) in
-            rail.zip(self.modal_mix.iter().zip(&self.projection))
-        {
-            *a_q = -w2 * qk - (self_projection * m - scale * proj);
+        for (((a_q, &w2), &qk), (m, proj)) in rail.zip(self.mix.iter().zip(&self.mix_dst)) {
+            *a_q = -w2 * qk - (self_projection * m.re - scale * proj.im);
         }
     }
 

@@ -32,6 +32,10 @@ impl RailPoints {
     fn shape(&self, j: usize) -> &[f64] {
         &self.shapes[j * self.n_modes..(j + 1) * self.n_modes]
     }
+    /// The four sampled shapes of four points (`None` for another count).
+    fn four_shapes(&self) -> Option<[&[f64]; 4]> {
+        (self.len() == 4).then(|| std::array::from_fn(|j| self.shape(j)))
+    }
 }
 
 impl Track {
@@ -122,11 +126,49 @@ impl Track {
         self.check_points(points, 0)?;
         self.internal_forces(u, v, a, true);
         let nm = self.mode_count();
+        if let ([f0, f1, f2, f3], Some([s0, s1, s2, s3])) = (forces_n, points.four_shapes()) {
+            // Four wheelsets (the locomotive): one pass over the modes, the terms added in the
+            // order of the general loop below (the same sums, bit for bit).
+            let w = [f0, f1, f2, f3].map(|f| RAIL_SHARE * f);
+            let shapes = s0.iter().zip(s1).zip(s2.iter().zip(s3));
+            for (ak, ((z0, z1), (z2, z3))) in a[..nm].iter_mut().zip(shapes) {
+                *ak = *ak + w[0] * z0 + w[1] * z1 + w[2] * z2 + w[3] * z3;
+            }
+            return Ok(());
+        }
         for (j, &force) in forces_n.iter().enumerate() {
             let w = RAIL_SHARE * force;
             for (ak, zk) in a[..nm].iter_mut().zip(points.shape(j)) {
                 *ak += w * zk;
             }
+        }
+        Ok(())
+    }
+
+    /// Rail displacements `z_r` \[m\] at all located points into `z_out` (one per point): the
+    /// displacements of [`rail_displacement_at`](Track::rail_displacement_at) with the checks
+    /// made once.
+    pub(crate) fn rail_displacements_at(
+        &self,
+        points: &RailPoints,
+        u: &[f64],
+        z_out: &mut [f64],
+    ) -> Result<(), InputError> {
+        self.check_points(points, 0)?;
+        self.check_state_len("u", u)?;
+        if z_out.len() != points.len() {
+            return Err(InputError::new(
+                "rail displacements",
+                z_out.len(),
+                format!("must be one per located point ({})", points.len()),
+            ));
+        }
+        let q = &u[..self.mode_count()];
+        for (z, shape) in z_out
+            .iter_mut()
+            .zip(points.shapes.chunks_exact(points.n_modes))
+        {
+            *z = dot(shape, q);
         }
         Ok(())
     }
