@@ -379,34 +379,33 @@ pub(crate) fn sample_row<T: TrackModel, K: MeshStiffness>(
     row.clear();
     let contact = system.core.last_contact();
     let mesh = system.last_mesh();
-    let mut push = |x: f64| row.push(x);
-    push(a[CARBODY + Z]);
-    push(a[CARBODY + X]);
-    push(a[CARBODY + ROT]);
+    let contacts = system.core.contact().contacts_per_wheelset();
+    // In groups of fixed size (one capacity check per group, not per channel).
+    row.extend_from_slice(&[a[CARBODY + Z], a[CARBODY + X], a[CARBODY + ROT]]);
     for j in 0..BOGIES {
-        push(a[dofs::bogie(j) + Z]);
-        push(a[dofs::bogie(j) + ROT]);
+        row.extend_from_slice(&[a[dofs::bogie(j) + Z], a[dofs::bogie(j) + ROT]]);
     }
     for k in 0..AXLES {
         let w = dofs::wheelset(k);
         let m = dofs::motor(k);
-        push(a[w + Z]);
-        push(a[w + X]);
-        push(a[m + Z]);
-        push(a[m + X]);
-        push(contact.forces[k].normal_n / system.core.contact().contacts_per_wheelset());
-        push(contact.forces[k].creep_n);
-        push(mesh[k].force_n);
-        push(mesh[k].stiffness_n_m);
-        push(mesh[k].dte_m);
-        push(u[dofs::pinion(k)]);
-        push(v[dofs::pinion(k)]);
-        push(u[w + ROT]);
-        push(v[w + ROT]);
-        push(system.motor_torque_nm[k]);
+        row.extend_from_slice(&[
+            a[w + Z],
+            a[w + X],
+            a[m + Z],
+            a[m + X],
+            contact.forces[k].normal_n / contacts,
+            contact.forces[k].creep_n,
+            mesh[k].force_n,
+            mesh[k].stiffness_n_m,
+            mesh[k].dte_m,
+            u[dofs::pinion(k)],
+            v[dofs::pinion(k)],
+            u[w + ROT],
+            v[w + ROT],
+            system.motor_torque_nm[k],
+        ]);
     }
-    push(v[CARBODY + X]);
-    push(start_position_m + u[CARBODY + X]);
+    row.extend_from_slice(&[v[CARBODY + X], start_position_m + u[CARBODY + X]]);
 }
 
 #[cfg(test)]
