@@ -139,19 +139,36 @@ pub struct SubstepHistory {
     times: Vec<f64>,
     /// `values[i]`: the outputs at `times[i]`.
     values: Vec<Vec<f64>>,
-    /// The interpolating polynomials of the recorded points, per output column, computed at the
-    /// first derivative asked of the column (a master asks every order of every output once a
-    /// step); forgotten whenever a point is recorded. Not part of the state: a restored copy
-    /// computes them again, to the same bits.
+    /// The derivatives of every order of the interpolating polynomial of the recorded points, per
+    /// output column, computed at the first derivative asked of the column (a master asks every
+    /// order of every output once a step, so one pass per column serves them all); forgotten
+    /// whenever a point is recorded. Not part of the state: a restored copy computes them again,
+    /// to the same bits.
     #[serde(skip)]
     polynomials: RefCell<Polynomials>,
 }
 
-/// [`SubstepHistory`]'s cache: for `max_degree`, the monomial coefficients of each column.
+/// [`SubstepHistory`]'s cache: for `max_degree`, the interpolation nodes (shared by every
+/// column) and, per column, whether it is computed and the derivatives `p^(k)(t_end)`,
+/// `k = 0..MAX_NODES` (entry 0 unused).
 #[derive(Debug, Clone, Default)]
 struct Polynomials {
     max_degree: usize,
-    columns: Vec<Option<[f64; MAX_NODES]>>,
+    nodes: Option<Nodes>,
+    computed: Vec<bool>,
+    derivatives: Vec<[f64; MAX_NODES]>,
+}
+
+/// The interpolation nodes of the recorded points and the factors of the derivatives, the same
+/// for every column: `count` nodes at `index` (both ends included, evenly spread), their
+/// normalised times `s = (t - t_end) / scale`, and `k!` and `scale^k` per order `k`.
+#[derive(Debug, Clone)]
+struct Nodes {
+    count: usize,
+    index: [usize; MAX_NODES],
+    s: [f64; MAX_NODES],
+    factorial: [f64; MAX_NODES],
+    scale_power: [f64; MAX_NODES],
 }
 
 /// The recorded points only (the cache of polynomials derives from them).
@@ -169,7 +186,9 @@ impl SubstepHistory {
     }
 
     fn push_into_cleared(&mut self, t: f64, outputs: &[f64]) {
-        self.polynomials.get_mut().columns.fill(None);
+        let cache = self.polynomials.get_mut();
+        cache.computed.fill(false);
+        cache.nodes = None;
         let i = self.times.len();
         self.times.push(t);
         if self.values.len() <= i {
@@ -208,36 +227,67 @@ impl SubstepHistory {
         if order > degree {
             return 0.0;
         }
-        let last = points - 1;
-        let t_end = self.times[last];
-        let scale = (t_end - self.times[0]).abs().max(f64::MIN_POSITIVE);
         let mut cache = self.polynomials.borrow_mut();
         if cache.max_degree != max_degree {
             cache.max_degree = max_degree;
-            cache.columns.fill(None);
+            cache.computed.fill(false);
+            cache.nodes = None;
         }
-        if cache.columns.len() <= column {
-            cache.columns.resize(column + 1, None);
+        if cache.computed.len() <= column {
+            cache.computed.resize(column + 1, false);
+            cache.derivatives.resize(column + 1, [0.0; MAX_NODES]);
         }
-        let c = *cache.columns[column].get_or_insert_with(|| {
-            // Indices of the interpolation nodes: evenly spread, both ends included.
-            let mut s = [0.0; MAX_NODES];
-            let mut y = [0.0; MAX_NODES];
-            let nodes = (degree + 1).min(MAX_NODES);
-            for (j, (sj, yj)) in s.iter_mut().zip(y.iter_mut()).take(nodes).enumerate() {
-                let i = (j * last + (nodes - 1) / 2) / (nodes - 1);
-                let i = if j == nodes - 1 { last } else { i };
-                *sj = (self.times[i] - t_end) / scale;
-                *yj = self.values[i][column];
-            }
-            monomial_coefficients(&s[..nodes], &y[..nodes])
-        });
+        if !cache.computed[column] {
+            let nodes = cache.nodes.get_or_insert_with(|| self.nodes(degree));
+            cache.derivatives[column] = self.column_derivatives(nodes, column);
+            cache.computed[column] = true;
+        }
+        cache.derivatives[column][order]
+    }
+
+    /// The nodes of the polynomial of `degree` (>= 1) through the recorded points.
+    fn nodes(&self, degree: usize) -> Nodes {
+        let last = self.times.len() - 1;
+        let t_end = self.times[last];
+        let scale = (t_end - self.times[0]).abs().max(f64::MIN_POSITIVE);
+        let count = (degree + 1).min(MAX_NODES);
+        let mut nodes = Nodes {
+            count,
+            index: [0; MAX_NODES],
+            s: [0.0; MAX_NODES],
+            factorial: [1.0; MAX_NODES],
+            scale_power: [1.0; MAX_NODES],
+        };
+        for j in 0..count {
+            let i = if j == count - 1 {
+                last
+            } else {
+                (j * last + (count - 1) / 2) / (count - 1)
+            };
+            nodes.index[j] = i;
+            nodes.s[j] = (self.times[i] - t_end) / scale;
+        }
+        for k in 1..count {
+            nodes.factorial[k] = nodes.factorial[k - 1] * k as f64;
+            nodes.scale_power[k] = scale.powi(k as i32);
+        }
+        nodes
+    }
+
+    /// `p^(k)(t_end)` for `k = 1..nodes.count - 1` (entry 0 and those above are 0) of the
+    /// polynomial through the points of `column` at `nodes`.
+    fn column_derivatives(&self, nodes: &Nodes, column: usize) -> [f64; MAX_NODES] {
+        let mut y = [0.0; MAX_NODES];
+        for (yj, &i) in y.iter_mut().zip(&nodes.index).take(nodes.count) {
+            *yj = self.values[i][column];
+        }
+        let c = monomial_coefficients(&nodes.s, &y, nodes.count);
         // p(s) = sum c_k s^k with s = (t - t_end) / scale: p^(k)(t_end) = k! c_k / scale^k.
-        let mut factorial = 1.0;
-        for k in 1..=order {
-            factorial *= k as f64;
+        let mut out = [0.0; MAX_NODES];
+        for k in 1..nodes.count {
+            out[k] = nodes.factorial[k] * c[k] / nodes.scale_power[k];
         }
-        factorial * c[order] / scale.powi(order as i32)
+        out
     }
 }
 
@@ -246,21 +296,51 @@ pub(crate) const MAX_NODES: usize = 16;
 
 /// Coefficients `c` of `p(s) = sum_k c_k s^k` through the points `(s_j, y_j)` (distinct `s`):
 /// Newton divided differences, then expansion of the Newton form.
-fn monomial_coefficients(s: &[f64], y: &[f64]) -> [f64; MAX_NODES] {
-    let n = s.len();
-    let mut dd = [0.0; MAX_NODES];
-    dd[..n].copy_from_slice(y);
-    for level in 1..n {
-        for i in (level..n).rev() {
+/// The nodes are `s[..n]`, the values `y[..n]` (`1 <= n <= MAX_NODES`; entries beyond are
+/// ignored, `n` above `MAX_NODES` is taken as `MAX_NODES`). Dispatched to [`newton_to_monomial`] with `n` as a constant: with loop bounds known
+/// at compile time the small loops are unrolled (a degree-4 fit took ~500 instructions with
+/// run-time bounds, the vectorised loops' set-up dominating trip counts of 1 to 4). The same
+/// operations in the same order for every `n`, so the same bits.
+fn monomial_coefficients(s: &[f64; MAX_NODES], y: &[f64; MAX_NODES], n: usize) -> [f64; MAX_NODES] {
+    match n {
+        0 | 1 => newton_to_monomial::<1>(s, y),
+        2 => newton_to_monomial::<2>(s, y),
+        3 => newton_to_monomial::<3>(s, y),
+        4 => newton_to_monomial::<4>(s, y),
+        5 => newton_to_monomial::<5>(s, y),
+        6 => newton_to_monomial::<6>(s, y),
+        7 => newton_to_monomial::<7>(s, y),
+        8 => newton_to_monomial::<8>(s, y),
+        9 => newton_to_monomial::<9>(s, y),
+        10 => newton_to_monomial::<10>(s, y),
+        11 => newton_to_monomial::<11>(s, y),
+        12 => newton_to_monomial::<12>(s, y),
+        13 => newton_to_monomial::<13>(s, y),
+        14 => newton_to_monomial::<14>(s, y),
+        15 => newton_to_monomial::<15>(s, y),
+        _ => newton_to_monomial::<MAX_NODES>(s, y),
+    }
+}
+
+/// [`monomial_coefficients`] for `N` nodes: Newton divided differences, then expansion of the
+/// Newton form by Horner's scheme.
+fn newton_to_monomial<const N: usize>(
+    s: &[f64; MAX_NODES],
+    y: &[f64; MAX_NODES],
+) -> [f64; MAX_NODES] {
+    let mut dd = [0.0; N];
+    dd.copy_from_slice(&y[..N]);
+    for level in 1..N {
+        for i in (level..N).rev() {
             dd[i] = (dd[i] - dd[i - 1]) / (s[i] - s[i - level]);
         }
     }
-    // Horner on the Newton form: p = dd[n-1]; p = p (s - s_i) + dd[i] for i = n-2..0.
+    // Horner on the Newton form: p = dd[N-1]; p = p (s - s_i) + dd[i] for i = N-2..0.
     let mut c = [0.0; MAX_NODES];
-    c[0] = dd[n - 1];
-    // c has `len` = n - 1 - i coefficients before multiplying by (s - s_i): c <- c (s - s_i) + dd[i]
-    for i in (0..n - 1).rev() {
-        let len = n - 1 - i;
+    c[0] = dd[N - 1];
+    // c has `len` = N - 1 - i coefficients before multiplying by (s - s_i): c <- c (s - s_i) + dd[i]
+    for i in (0..N - 1).rev() {
+        let len = N - 1 - i;
         for k in (1..=len).rev() {
             c[k] = c[k - 1] - s[i] * c[k];
         }

@@ -26,7 +26,9 @@ use super::logging::{Category, Logger, ModelSink};
 use super::model::{FmuModel, ModelError};
 use super::serialize::{decode, encode};
 use super::state_machine::{FnId, Phase};
-use super::variables::{Causality, ResolvedVariable, VarType, Variable, resolve};
+use super::variables::{
+    Causality, ResolvedVariable, VarType, Variability, Variable, VariableClass, resolve,
+};
 
 /// The outcome of a function body: a status to return, or the reason of an fmi2Error.
 type Outcome = Result<fmi2Status, String>;
@@ -151,6 +153,21 @@ fn variable<M: FmuModel>(
     Ok(v)
 }
 
+/// The class of `vr` if it is a variable of type `kind`, from the lookup alone (the path of every
+/// value of every fmi2Get/Set call); anything else (an unknown reference, another type, an
+/// Enumeration through the Integer functions) goes through [`variable`], which says why.
+#[inline]
+fn class_of<M: FmuModel>(
+    inst: &Instance<M>,
+    vr: fmi2ValueReference,
+    kind: VarType,
+) -> Result<VariableClass, String> {
+    match inst.lookup.find_class(vr) {
+        Some((_, class)) if class.var_type == kind => Ok(class),
+        _ => variable(inst, vr, kind).map(|v| v.var.class),
+    }
+}
+
 #[cold]
 #[inline(never)]
 fn unknown_reference(vr: fmi2ValueReference) -> String {
@@ -171,8 +188,14 @@ fn wrong_type(v: &Variable, kind: VarType) -> String {
 
 /// Check that `vr` of type `kind` may be set now; the variable.
 fn settable<M: FmuModel>(inst: &Instance<M>, vr: u32, kind: VarType) -> Result<&Variable, String> {
-    let v = &variable(inst, vr, kind)?.var;
     let initializing = matches!(inst.phase, Phase::Instantiated | Phase::InitializationMode);
+    if let Some((i, class)) = inst.lookup.find_class(vr)
+        && class.var_type == kind
+        && class_settable(class, initializing)
+    {
+        return Ok(&inst.vars[i].var);
+    }
+    let v = &variable(inst, vr, kind)?.var;
     if v.settable(initializing) {
         Ok(v)
     } else {
@@ -183,6 +206,16 @@ fn settable<M: FmuModel>(inst: &Instance<M>, vr: u32, kind: VarType) -> Result<&
             v.class.causality.name(),
             inst.phase.name()
         ))
+    }
+}
+
+/// [`Variable::settable`] from the class alone.
+#[inline]
+fn class_settable(class: VariableClass, initializing: bool) -> bool {
+    match class.causality {
+        Causality::Input => true,
+        Causality::Parameter => initializing || class.variability == Variability::Tunable,
+        _ => false,
     }
 }
 
@@ -486,7 +519,7 @@ unsafe fn get<M: FmuModel, T>(
             let (vrs, out) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
             prepare_initial_outputs(inst, vrs)?;
             for (&r, o) in vrs.iter().zip(out.iter_mut()) {
-                variable(inst, r, kind)?;
+                class_of(inst, r, kind)?;
                 *o = read(inst, r).map_err(model_err)?;
             }
             Ok(fmi2OK)
@@ -995,6 +1028,9 @@ fn derivative_variable<M: FmuModel>(
     causality: Causality,
     order: fmi2Integer,
 ) -> Result<(), String> {
+    if class_of(inst, vr, VarType::Real)?.causality == causality && order >= 1 {
+        return Ok(());
+    }
     let v = &variable(inst, vr, VarType::Real)?.var;
     if v.class.causality != causality {
         return Err(format!(
@@ -1004,13 +1040,10 @@ fn derivative_variable<M: FmuModel>(
             causality.name()
         ));
     }
-    if order < 1 {
-        return Err(format!(
-            "order {order} for {}: derivative orders start at 1",
-            v.name
-        ));
-    }
-    Ok(())
+    Err(format!(
+        "order {order} for {}: derivative orders start at 1",
+        v.name
+    ))
 }
 
 /// Tolerance when comparing the host's communication point with the FMU time: a few ulps of the

@@ -472,11 +472,21 @@ fn check_dependencies(vars: &[ResolvedVariable]) -> Result<(), String> {
 const DENSE_VR_LIMIT: u32 = 4096;
 
 /// Value-reference lookup built once per instance: a direct index for small references (every
-/// fmi2Get/Set call looks up each of its references, so this is on the communication path).
+/// fmi2Get/Set call looks up each of its references, so this is on the communication path), with
+/// each variable's class beside its position, so that the checks of a call (type, causality,
+/// variability) read one small entry per reference instead of the variable table.
 #[derive(Clone, Debug)]
 pub(crate) struct Lookup {
-    dense: Vec<usize>,
-    sparse: HashMap<u32, usize>,
+    dense: Vec<Entry>,
+    sparse: HashMap<u32, Entry>,
+}
+
+/// A variable's position in the table and its class ([`Lookup`]).
+#[derive(Clone, Copy, Debug)]
+struct Entry {
+    /// `usize::MAX`: no variable has this reference.
+    index: usize,
+    class: VariableClass,
 }
 
 impl Lookup {
@@ -488,13 +498,26 @@ impl Lookup {
             .filter(|&vr| vr < DENSE_VR_LIMIT)
             .max()
             .map_or(0, |vr| vr as usize + 1);
-        let mut dense = vec![usize::MAX; dense_len];
+        let none = Entry {
+            index: usize::MAX,
+            class: VariableClass {
+                var_type: VarType::Real,
+                causality: Causality::Local,
+                variability: Variability::Continuous,
+                initial: None,
+            },
+        };
+        let mut dense = vec![none; dense_len];
         let mut sparse = HashMap::new();
-        for (i, r) in vars.iter().enumerate() {
+        for (index, r) in vars.iter().enumerate() {
+            let entry = Entry {
+                index,
+                class: r.var.class,
+            };
             match dense.get_mut(r.var.vr as usize) {
-                Some(slot) => *slot = i,
+                Some(slot) => *slot = entry,
                 None => {
-                    sparse.insert(r.var.vr, i);
+                    sparse.insert(r.var.vr, entry);
                 }
             }
         }
@@ -504,10 +527,17 @@ impl Lookup {
     /// Position in the table of the variable with value reference `vr`.
     #[inline]
     pub fn find(&self, vr: u32) -> Option<usize> {
-        match self.dense.get(vr as usize) {
-            Some(&i) => (i != usize::MAX).then_some(i),
-            None => self.sparse.get(&vr).copied(),
-        }
+        self.find_class(vr).map(|(i, _)| i)
+    }
+
+    /// Position and class of the variable with value reference `vr`.
+    #[inline]
+    pub fn find_class(&self, vr: u32) -> Option<(usize, VariableClass)> {
+        let entry = match self.dense.get(vr as usize) {
+            Some(e) => e,
+            None => self.sparse.get(&vr)?,
+        };
+        (entry.index != usize::MAX).then_some((entry.index, entry.class))
     }
 }
 
