@@ -156,7 +156,7 @@ fn variable<M: FmuModel>(
 /// The class of `vr` if it is a variable of type `kind`, from the lookup alone (the path of every
 /// value of every fmi2Get/Set call); anything else (an unknown reference, another type, an
 /// Enumeration through the Integer functions) goes through [`variable`], which says why.
-#[inline]
+#[inline(always)]
 fn class_of<M: FmuModel>(
     inst: &Instance<M>,
     vr: fmi2ValueReference,
@@ -1022,15 +1022,30 @@ pub unsafe fn fmi2GetRealOutputDerivatives<M: FmuModel>(
 }
 
 /// Check that `vr` is a Real variable of `causality` and `order` >= 1.
+#[inline(always)]
 fn derivative_variable<M: FmuModel>(
     inst: &Instance<M>,
     vr: u32,
     causality: Causality,
     order: fmi2Integer,
 ) -> Result<(), String> {
-    if class_of(inst, vr, VarType::Real)?.causality == causality && order >= 1 {
-        return Ok(());
+    match inst.lookup.find_class(vr) {
+        Some((_, c)) if c.var_type == VarType::Real && c.causality == causality && order >= 1 => {
+            Ok(())
+        }
+        _ => derivative_variable_error(inst, vr, causality, order),
     }
+}
+
+/// Why [`derivative_variable`] refused `vr` (Ok if nothing is wrong after all).
+#[cold]
+#[inline(never)]
+fn derivative_variable_error<M: FmuModel>(
+    inst: &Instance<M>,
+    vr: u32,
+    causality: Causality,
+    order: fmi2Integer,
+) -> Result<(), String> {
     let v = &variable(inst, vr, VarType::Real)?.var;
     if v.class.causality != causality {
         return Err(format!(
@@ -1040,10 +1055,13 @@ fn derivative_variable<M: FmuModel>(
             causality.name()
         ));
     }
-    Err(format!(
-        "order {order} for {}: derivative orders start at 1",
-        v.name
-    ))
+    if order < 1 {
+        return Err(format!(
+            "order {order} for {}: derivative orders start at 1",
+            v.name
+        ));
+    }
+    Ok(())
 }
 
 /// Tolerance when comparing the host's communication point with the FMU time: a few ulps of the

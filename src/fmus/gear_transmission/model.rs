@@ -321,12 +321,14 @@ impl FmuModel for GearTransmission {
     }
 
     fn get_real(&self, vr: u32) -> Result<f64, ModelError> {
+        // Outputs first: a master reads them every step (the input and output references are
+        // disjoint, so the order of the two tests changes nothing else).
+        if (VR_GEAR_FORCE_X..=VR_PINION_SPEED).contains(&vr) {
+            return Ok(self.output(vr));
+        }
         let mut inputs = self.inputs;
         if let Some(x) = Self::input_field(&mut inputs, vr) {
             return Ok(*x);
-        }
-        if (VR_GEAR_FORCE_X..=VR_PINION_SPEED).contains(&vr) {
-            return Ok(self.output(vr));
         }
         parameter::get_real(&PARAMETERS, &self.params, vr)
             .ok_or(ModelError::UnknownReference { kind: "Real", vr })

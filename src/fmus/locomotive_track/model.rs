@@ -86,7 +86,7 @@ struct Run {
     start_position_m: f64,
     /// Furthest position the leading wheelset may reach (m).
     end_position_m: f64,
-    /// Per drive: its inputs at the current state (a cache of [`Run::drive_images`], cleared
+    /// Per drive: its inputs at the current state (a cache of [`Run::drive_image`], cleared
     /// whenever the state changes; read in place: the outputs and their derivatives are read
     /// about 120 times a step, and each read copies one entry, not the whole table).
     images: std::cell::OnceCell<[DriveInputs; AXLES]>,
@@ -428,13 +428,9 @@ impl Run {
         Ok(())
     }
 
-    /// Drive `k`'s inputs at the current state (`[0]`) and their first and second derivatives:
-    /// [`crate::vehicle::Vehicle::drive_inputs`] is linear in the state, so the derivatives are
-    /// its image of (v, a) and of (a, jerk), jerk = (a_n - a_{n-1}) / dt.
-    fn drive_images(&self, k: usize) -> DriveInputs {
-        self.drive_image(k, 0)
-    }
-
+    /// Drive `k`'s inputs at the current state (`order` 0) and their first and second
+    /// derivatives: [`crate::vehicle::Vehicle::drive_inputs`] is linear in the state, so the
+    /// derivatives are its image of (v, a) and of (a, jerk), jerk = (a_n - a_{n-1}) / dt.
     fn drive_image(&self, k: usize, order: usize) -> DriveInputs {
         if order == 0 {
             self.images.get_or_init(|| self.compute_images())[k]
@@ -443,7 +439,7 @@ impl Run {
         }
     }
 
-    /// Every drive's inputs (see [`Run::drive_images`]).
+    /// Every drive's inputs (see [`Run::drive_image`]).
     fn compute_images(&self) -> [DriveInputs; AXLES] {
         let z = &self.saved.zhai;
         let vehicle = self.system.core.vehicle();
@@ -451,7 +447,7 @@ impl Run {
         std::array::from_fn(|j| vehicle.drive_inputs(j, &z.u()[..b], &z.v()[..b], 0.0))
     }
 
-    /// Every drive's input rates of orders 1 and 2 (see [`Run::drive_images`]).
+    /// Every drive's input rates of orders 1 and 2 (see [`Run::drive_image`]).
     fn compute_image_rates(&self) -> [[DriveInputs; 2]; AXLES] {
         let z = &self.saved.zhai;
         let (v, a, previous) = (z.v(), z.a(), z.a_prev());
@@ -501,40 +497,46 @@ impl Run {
         })
     }
 
-    /// The value of output `vr`, if it is one.
+    /// The value of output `vr`, if it is one. Decoded once: the drive block `k` and the place
+    /// in it, or the body outputs above the blocks (this is on every communication step's path).
     fn output(&self, vr: u32) -> Option<f64> {
         let z = &self.saved.zhai;
-        let (u, v, a) = (z.u(), z.v(), z.a());
-        let contact = self.system.core.last_contact();
-        if let Some(dof) = acceleration_dof(vr) {
-            return Some(a[dof]);
-        }
-        match vr {
-            VR_VEHICLE_SPEED => return Some(v[CARBODY + X]),
-            VR_VEHICLE_POSITION => return Some(self.start_position_m + u[CARBODY + X]),
-            _ => {}
+        if vr >= VR_CARBODY {
+            return match vr {
+                VR_VEHICLE_SPEED => Some(z.v()[CARBODY + X]),
+                VR_VEHICLE_POSITION => Some(self.start_position_m + z.u()[CARBODY + X]),
+                _ => acceleration_dof(vr).map(|dof| z.a()[dof]),
+            };
         }
         let k = (vr / 100).checked_sub(1)? as usize;
         if k >= AXLES {
             return None;
         }
         let local = vr - drive_vr(k);
-        let inputs = self.drive_images(k);
+        if (11..=20).contains(&local) {
+            let inputs = &self.images.get_or_init(|| self.compute_images())[k];
+            return Some(match local {
+                11 => inputs.gear_angle_rad,
+                12 => inputs.gear_speed_rad_s,
+                13 => inputs.gear_center_x_m,
+                14 => inputs.gear_center_z_m,
+                15 => inputs.gear_center_vx_m_s,
+                16 => inputs.gear_center_vz_m_s,
+                17 => inputs.pinion_center_x_m,
+                18 => inputs.pinion_center_z_m,
+                19 => inputs.pinion_center_vx_m_s,
+                _ => inputs.pinion_center_vz_m_s,
+            });
+        }
         Some(match local {
             10 => self.saved.pending_torque_nm,
-            11 => inputs.gear_angle_rad,
-            12 => inputs.gear_speed_rad_s,
-            13 => inputs.gear_center_x_m,
-            14 => inputs.gear_center_z_m,
-            15 => inputs.gear_center_vx_m_s,
-            16 => inputs.gear_center_vz_m_s,
-            17 => inputs.pinion_center_x_m,
-            18 => inputs.pinion_center_z_m,
-            19 => inputs.pinion_center_vx_m_s,
-            20 => inputs.pinion_center_vz_m_s,
+            30..=33 => z.a()[acceleration_dof(vr)?],
             // Wheel load Q of one wheel: the wheelset's normal force over its contacts.
-            34 => contact.forces[k].normal_n / self.system.core.contact().contacts_per_wheelset(),
-            35 => contact.forces[k].creep_n,
+            34 => {
+                self.system.core.last_contact().forces[k].normal_n
+                    / self.system.core.contact().contacts_per_wheelset()
+            }
+            35 => self.system.core.last_contact().forces[k].creep_n,
             _ => return None,
         })
     }
