@@ -27,7 +27,7 @@ use super::model::{FmuModel, ModelError};
 use super::serialize::{decode, encode};
 use super::state_machine::{FnId, Phase};
 use super::variables::{
-    Causality, ResolvedVariable, VarType, Variability, Variable, VariableClass, resolve,
+    Causality, ResolvedVariable, VarType, Variable, VariableClass, class_settable, resolve,
 };
 
 /// The outcome of a function body: a status to return, or the reason of an fmi2Error.
@@ -206,16 +206,6 @@ fn settable<M: FmuModel>(inst: &Instance<M>, vr: u32, kind: VarType) -> Result<&
             v.class.causality.name(),
             inst.phase.name()
         ))
-    }
-}
-
-/// [`Variable::settable`] from the class alone.
-#[inline]
-fn class_settable(class: VariableClass, initializing: bool) -> bool {
-    match class.causality {
-        Causality::Input => true,
-        Causality::Parameter => initializing || class.variability == Variability::Tunable,
-        _ => false,
     }
 }
 

@@ -266,11 +266,7 @@ impl Variable {
     /// Whether this variable may be set in `initializing` (instantiated / initialization mode)
     /// or, if false, between steps.
     pub(crate) fn settable(&self, initializing: bool) -> bool {
-        match self.class.causality {
-            Causality::Input => true,
-            Causality::Parameter => initializing || self.class.variability == Variability::Tunable,
-            _ => false,
-        }
+        class_settable(self.class, initializing)
     }
 
     /// Whether it belongs to ModelStructure/InitialUnknowns (outputs with initial approx or
@@ -465,6 +461,19 @@ fn check_dependencies(vars: &[ResolvedVariable]) -> Result<(), String> {
         }
     }
     Ok(())
+}
+
+/// Whether a variable of `class` may be set in `initializing` (instantiated / initialization
+/// mode) or, if false, between steps: inputs always, tunable parameters always, other
+/// parameters only while initializing (FMI 2.0, the table of which variables fmi2SetXXX may set
+/// in which state).
+#[inline]
+pub(crate) fn class_settable(class: VariableClass, initializing: bool) -> bool {
+    match class.causality {
+        Causality::Input => true,
+        Causality::Parameter => initializing || class.variability == Variability::Tunable,
+        _ => false,
+    }
 }
 
 /// Value references below this are looked up in a dense table (one slot each), the rest in a
