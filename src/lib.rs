@@ -13,6 +13,7 @@
 //! - [`contact`]: Hertz normal contact and Kalker/Shen-Hedrick-Elkins creep.
 //! - [`irregularity`]: American track spectrum vertical profiles.
 //! - [`integrate`]: Zhai's explicit two-step integrator.
+//! - [`simd`]: the run-time choice of the hot loops' vector width (same bits either way).
 //! - [`signal`]: angular synchronous averaging, derived signals, condition indicators.
 //! - [`measurement`]: accelerometer, DAQ and tachometer between the simulation and the indicators.
 //! - [`simulate`]: the coupled locomotive-track model and the standalone solver.
@@ -52,6 +53,7 @@ pub mod motor;
 #[cfg(feature = "tools")]
 pub mod plot;
 pub mod signal;
+pub mod simd;
 pub mod simulate;
 #[cfg(feature = "tools")]
 pub mod study;

@@ -158,11 +158,13 @@ impl Zhai {
         let dt = self.dt;
         let (ca, cap) = ((0.5 + psi) * dt * dt, psi * dt * dt);
         let (cv, cvp) = ((1.0 + phi) * dt, phi * dt);
-        let accelerations = self.a.iter().zip(&self.a_prev);
-        for ((u, v), (&a, &ap)) in self.u.iter_mut().zip(self.v.iter_mut()).zip(accelerations) {
-            *u += *v * dt + ca * a - cap * ap;
-            *v += cv * a - cvp * ap;
-        }
+        advance_state(
+            &mut self.u,
+            &mut self.v,
+            &self.a,
+            &self.a_prev,
+            [dt, ca, cap, cv, cvp],
+        );
         // The current a becomes a-; the old a- buffer receives a+.
         std::mem::swap(&mut self.a, &mut self.a_prev);
         let t_next = self.t + dt;
@@ -308,11 +310,30 @@ impl Zhai {
     }
 }
 
+/// Zhai's update of the displacements and velocities from the accelerations of this step (`a`)
+/// and the last (`a_prev`), with `c = [dt, (1/2 + psi) dt^2, psi dt^2, (1 + phi) dt, phi dt]`:
+/// `u += v dt + c1 a - c2 a_prev`, `v += c3 a - c4 a_prev` (docs/model.md section 8).
+///
+/// Compiled also for AVX2 and chosen at run time ([`crate::simd`]); each entry is the same
+/// sequence of roundings in every version.
+#[multiversion::multiversion(targets("x86_64+avx+avx2"))]
+fn advance_state(u: &mut [f64], v: &mut [f64], a: &[f64], a_prev: &[f64], c: [f64; 5]) {
+    let [dt, ca, cap, cv, cvp] = c;
+    let n = u.len().min(v.len()).min(a.len()).min(a_prev.len());
+    let (u, v, a, a_prev) = (&mut u[..n], &mut v[..n], &a[..n], &a_prev[..n]);
+    for i in 0..n {
+        u[i] += v[i] * dt + ca * a[i] - cap * a_prev[i];
+        v[i] += cv * a[i] - cvp * a_prev[i];
+    }
+}
+
 /// Whether every entry of `u`, `v` and `a` is finite, or possibly not: a sum with an infinite
 /// or NaN term is infinite or NaN, so a finite sum proves every term finite; a non-finite sum of
 /// finite terms (an overflow, above 1e308) only sends the caller to its entry-by-entry search,
 /// which then finds nothing. One addition per entry, into eight independent partial sums (the
-/// loop vectorises and its chain is one addition per eight entries of the three).
+/// loop vectorises and its chain is one addition per eight entries of the three). Compiled also
+/// for AVX2 ([`crate::simd`]): the same partial sums in the same order.
+#[multiversion::multiversion(targets("x86_64+avx+avx2"))]
 fn maybe_all_finite(u: &[f64], v: &[f64], a: &[f64]) -> bool {
     let mut acc = [0.0f64; 8];
     let mut tail = 0.0;
@@ -326,4 +347,57 @@ fn maybe_all_finite(u: &[f64], v: &[f64], a: &[f64]) -> bool {
         }
     }
     (acc.iter().sum::<f64>() + tail).is_finite()
+}
+
+#[cfg(test)]
+mod vector_kernel_tests {
+    use super::*;
+
+    /// Entries of every sign and scale (and a length that is not a multiple of any vector width),
+    /// so that a reordered or fused operation would change some last bit.
+    fn values(n: usize, seed: u64) -> Vec<f64> {
+        (0..n as u64)
+            .map(|i| {
+                let x = ((i * 2654435761 + seed * 40503) % 1000003) as f64 / 1000003.0 - 0.5;
+                x * 10f64.powi(((i % 13) as i32) - 6)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn advance_state_is_the_scalar_update_bit_for_bit() {
+        // Reference: the update written out per entry, in the order of docs/model.md section 8.
+        let n = 251;
+        let (u0, v0, a, ap) = (values(n, 1), values(n, 2), values(n, 3), values(n, 4));
+        let dt = 2e-5;
+        let c = [dt, dt * dt, 0.5 * dt * dt, 1.5 * dt, 0.5 * dt];
+        let (mut u, mut v) = (u0.clone(), v0.clone());
+        advance_state(&mut u, &mut v, &a, &ap, c);
+        for i in 0..n {
+            let ue = u0[i] + (v0[i] * c[0] + c[1] * a[i] - c[2] * ap[i]);
+            let ve = v0[i] + (c[3] * a[i] - c[4] * ap[i]);
+            assert_eq!(
+                u[i].to_bits(),
+                ue.to_bits(),
+                "u[{i}] ({})",
+                crate::simd::active_level()
+            );
+            assert_eq!(v[i].to_bits(), ve.to_bits(), "v[{i}]");
+        }
+    }
+
+    #[test]
+    fn finiteness_check_sees_one_bad_entry_anywhere() {
+        let n = 251;
+        let (u, v, a) = (values(n, 5), values(n, 6), values(n, 7));
+        assert!(maybe_all_finite(&u, &v, &a));
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            for i in [0, 7, 8, 249, 250] {
+                let mut x = a.clone();
+                x[i] = bad;
+                assert!(!maybe_all_finite(&u, &v, &x), "{bad} at a[{i}]");
+                assert!(!maybe_all_finite(&x, &v, &a), "{bad} at u[{i}]");
+            }
+        }
+    }
 }

@@ -194,32 +194,10 @@ impl Dst1 {
             }
             return;
         };
-        let buf = &mut plan.buffer;
-        let n = buf.len();
-        let h = n / 2;
-        let hs = &plan.half_sines[..=h];
-        // t_j / 2 = (s_j / 2) (c_j + c_{n-j}) + (c_j - c_{n-j}) / 4, t_{n-j} / 2 likewise with
-        // the difference subtracted; t_0 = 0, t_h / 2 = c_h.
-        buf[0] = ZERO;
-        buf[h] = c[h - 1];
-        for j in 1..h {
-            let (a, b) = (c[j - 1], c[n - 1 - j]);
-            let (sum, diff) = ((a + b) * hs[j], (a - b) * 0.25);
-            buf[j] = sum + diff;
-            buf[n - j] = sum - diff;
-        }
-        plan.fft.process_with_scratch(buf, &mut plan.scratch);
-        // F_1 = C_0 / 2, F_{2k} = i (C_k - C_{n-k}) / 2, F_{2k+1} = F_{2k-1} + (C_k + C_{n-k}) / 2
-        // (the halves are in C already).
-        let mut odd = buf[0];
-        out[0] = odd;
-        for k in 1..h {
-            let (a, b) = (buf[k], buf[n - k]);
-            let d = a - b;
-            out[2 * k - 1] = Complex64::new(-d.im, d.re);
-            odd += a + b;
-            out[2 * k] = odd;
-        }
+        fold_pair(c, &plan.half_sines, &mut plan.buffer);
+        plan.fft
+            .process_with_scratch(&mut plan.buffer, &mut plan.scratch);
+        unfold_pair(&plan.buffer, out);
     }
 
     /// One transform: `out[k-1] = sum_j x[j-1] sin(pi j k / (N+1))` (zero-padded / truncated).
@@ -319,5 +297,42 @@ impl Dst1 {
             self.buffer[k + 1].im = wk;
             self.buffer[m - k - 1].im = -wk;
         }
+    }
+}
+
+/// The fold of [`Dst1::transform_complex`] into the FFT buffer (length `n`, even):
+/// `t_j / 2 = (s_j / 2) (c_j + c_{n-j}) + (c_j - c_{n-j}) / 4`, `t_{n-j} / 2` likewise with the
+/// difference subtracted; `t_0 = 0`, `t_h / 2 = c_h` (`h = n / 2`, `half_sines[j] = s_j / 2`).
+/// Compiled also for AVX2 ([`crate::simd`]).
+#[multiversion::multiversion(targets("x86_64+avx+avx2"))]
+fn fold_pair(c: &[Complex64], half_sines: &[f64], buf: &mut [Complex64]) {
+    let n = buf.len();
+    let h = n / 2;
+    let hs = &half_sines[..=h];
+    buf[0] = ZERO;
+    buf[h] = c[h - 1];
+    for j in 1..h {
+        let (a, b) = (c[j - 1], c[n - 1 - j]);
+        let (sum, diff) = ((a + b) * hs[j], (a - b) * 0.25);
+        buf[j] = sum + diff;
+        buf[n - j] = sum - diff;
+    }
+}
+
+/// The outputs of [`Dst1::transform_complex`] from the FFT `C` of the fold:
+/// `F_1 = C_0 / 2`, `F_{2k} = i (C_k - C_{n-k}) / 2`, `F_{2k+1} = F_{2k-1} + (C_k + C_{n-k}) / 2`
+/// (the halves are in `C` already). Compiled also for AVX2 ([`crate::simd`]).
+#[multiversion::multiversion(targets("x86_64+avx+avx2"))]
+fn unfold_pair(buf: &[Complex64], out: &mut [Complex64]) {
+    let n = buf.len();
+    let h = n / 2;
+    let mut odd = buf[0];
+    out[0] = odd;
+    for k in 1..h {
+        let (a, b) = (buf[k], buf[n - k]);
+        let d = a - b;
+        out[2 * k - 1] = Complex64::new(-d.im, d.re);
+        odd += a + b;
+        out[2 * k] = odd;
     }
 }

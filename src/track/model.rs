@@ -35,8 +35,98 @@ fn fast_span_count(spans: usize) -> usize {
     best
 }
 
+/// Spring and damper constants of [`Track::internal_forces`], each pair `[stiffness, damping]`
+/// (N/m, N s/m), the shear pair already divided by the ballast mass when accelerations are asked.
+struct SpringCoefficients {
+    pad: [f64; 2],
+    ballast: [f64; 2],
+    subgrade: [f64; 2],
+    shear: [f64; 2],
+    /// `[1 / m_s, 1 / m_b]`, or `[1, 1]` for forces.
+    inv_mass: [f64; 2],
+    /// The mode-shape scale of the rail.
+    scale: f64,
+}
+
+/// `mix_i = (k_p q_i + c_p dq_i) + i (k_p z_s,i + c_p dz_s,i)`, the rail part zero beyond the
+/// modes: the two pad-force sequences whose DST-Is [`Track::internal_forces`] takes at once.
+/// Compiled also for AVX2 ([`crate::simd`]).
+#[multiversion::multiversion(targets("x86_64+avx+avx2"))]
+fn fill_pad_mix(
+    mix: &mut [Complex64],
+    q: &[f64],
+    dq: &[f64],
+    zs: &[f64],
+    dzs: &[f64],
+    [kp, cp]: [f64; 2],
+) {
+    let nm = q.len();
+    let (modal_part, beyond) = mix.split_at_mut(nm);
+    for ((m, &qk), (&vk, (&z, &vz))) in modal_part
+        .iter_mut()
+        .zip(q)
+        .zip(dq.iter().zip(zs.iter().zip(dzs)))
+    {
+        *m = Complex64::new(kp * qk + cp * vk, kp * z + cp * vz);
+    }
+    for ((m, &z), &vz) in beyond.iter_mut().zip(&zs[nm..]).zip(&dzs[nm..]) {
+        *m = Complex64::new(0.0, kp * z + cp * vz);
+    }
+}
+
+/// Sleeper and ballast rows of [`Track::internal_forces`]: the pad force
+/// `F_rs = scale DST(rail)_i - s_i`, the ballast spring `F_sb`, the subgrade `F_bf` and the
+/// ballast shear. `states = [z_s, dz_s, z_b, dz_b]`. Compiled also for AVX2 ([`crate::simd`]).
+#[multiversion::multiversion(targets("x86_64+avx+avx2"))]
+fn sleeper_ballast_forces(
+    c: &SpringCoefficients,
+    [zs, dzs, zb, dzb]: [&[f64]; 4],
+    pad_dst: &[Complex64],
+    pad_mix: &[Complex64],
+    out_s: &mut [f64],
+    out_b: &mut [f64],
+) {
+    let ([kb, cb], [kf, cf], [inv_ms, inv_mb]) = (c.ballast, c.subgrade, c.inv_mass);
+    let scale = c.scale;
+    let sleepers = zs.iter().zip(dzs).zip(zb.iter().zip(dzb));
+    let pads = pad_dst.iter().zip(pad_mix);
+    for ((((&zs, &vs), (&zb, &vb)), (r, s)), (a_s, a_b)) in sleepers
+        .zip(pads)
+        .zip(out_s.iter_mut().zip(out_b.iter_mut()))
+    {
+        let f_rs = scale * r.re - s.im;
+        let f_sb = kb * (zs - zb) + cb * (vs - vb);
+        let f_bf = kf * zb + cf * vb;
+        *a_s = (f_rs - f_sb) * inv_ms;
+        *a_b = (f_sb - f_bf) * inv_mb;
+    }
+    let [kw, cw] = c.shear;
+    if kw != 0.0 || cw != 0.0 {
+        add_shear(zb, dzb, kw, cw, out_b);
+    }
+}
+
+/// Rail rows of [`Track::internal_forces`]: `a_q = -omega_k^2 q_k - (P (k_p q_k + c_p dq_k) -
+/// scale DST(s)_k)` with the self-projection `P = scale^2 (N_s + 1) / 2`;
+/// `[P, scale] = projection`. Compiled also for AVX2 ([`crate::simd`]).
+#[multiversion::multiversion(targets("x86_64+avx+avx2"))]
+fn rail_modal_forces(
+    out_q: &mut [f64],
+    modal_stiffness: &[f64],
+    q: &[f64],
+    pad_mix: &[Complex64],
+    pad_dst: &[Complex64],
+    [self_projection, scale]: [f64; 2],
+) {
+    let rail = out_q.iter_mut().zip(modal_stiffness).zip(q);
+    for (((a_q, &w2), &qk), (m, proj)) in rail.zip(pad_mix.iter().zip(pad_dst)) {
+        *a_q = -w2 * qk - (self_projection * m.re - scale * proj.im);
+    }
+}
+
 /// `out_i -= k (2 z_i - z_{i-1} - z_{i+1}) + c (2 v_i - v_{i-1} - v_{i+1})`, with fixed (zero)
 /// neighbours beyond both ends: the shear coupling of the ballast blocks.
+#[inline(always)]
 fn add_shear(z: &[f64], v: &[f64], k: f64, c: f64, out: &mut [f64]) {
     let n = z.len();
     let at = |x: &[f64], i: usize| if i < n { x[i] } else { 0.0 };
@@ -332,46 +422,39 @@ impl Track {
         } else {
             (1.0, 1.0)
         };
-        let scale = self.shape_scale;
+        let coefficients = SpringCoefficients {
+            pad: [kp, cp],
+            ballast: [kb, cb],
+            subgrade: [kf, cf],
+            shear: [kw * inv_mb, cw * inv_mb],
+            inv_mass: [inv_ms, inv_mb],
+            scale: self.shape_scale,
+        };
         // The pad force is linear in the rail and sleeper states, F_rs,i = r_i - s_i with
         // r_i = k_p z_r(x_i) + c_p dz_r(x_i) = scale DST(k_p q + c_p dq)_i, s_i = k_p z_s,i + c_p dz_s,i;
         // and by the discrete orthogonality of the sines (sum_i Z_k(x_i) Z_l(x_i) = delta_kl
         // scale^2 (N_s + 1) / 2 for k, l <= N_s) its projection is
         // sum_i F_rs,i Z_k(x_i) = scale^2 (N_s + 1)/2 (k_p q_k + c_p dq_k) - scale DST(s)_k.
         // Two independent DST-Is per evaluation, done as one transform of `mix = modal + i sleeper`.
-        let (modal_part, beyond) = self.mix.split_at_mut(nm);
-        for ((m, &qk), (&vk, (&z, &vz))) in modal_part
-            .iter_mut()
-            .zip(q)
-            .zip(dq.iter().zip(zs.iter().zip(dzs)))
-        {
-            *m = Complex64::new(kp * qk + cp * vk, kp * z + cp * vz);
-        }
-        for ((m, &z), &vz) in beyond.iter_mut().zip(&zs[nm..]).zip(&dzs[nm..]) {
-            *m = Complex64::new(0.0, kp * z + cp * vz);
-        }
+        fill_pad_mix(&mut self.mix, q, dq, zs, dzs, coefficients.pad);
         self.dst.transform_complex(&self.mix, &mut self.mix_dst);
-
-        let sleepers = zs.iter().zip(dzs).zip(zb.iter().zip(dzb));
-        let pads = self.mix_dst.iter().zip(&self.mix);
-        for ((((&zs, &vs), (&zb, &vb)), (r, s)), (a_s, a_b)) in sleepers
-            .zip(pads)
-            .zip(out_s.iter_mut().zip(out_b.iter_mut()))
-        {
-            let f_rs = scale * r.re - s.im;
-            let f_sb = kb * (zs - zb) + cb * (vs - vb);
-            let f_bf = kf * zb + cf * vb;
-            *a_s = (f_rs - f_sb) * inv_ms;
-            *a_b = (f_sb - f_bf) * inv_mb;
-        }
-        if kw != 0.0 || cw != 0.0 {
-            add_shear(zb, dzb, kw * inv_mb, cw * inv_mb, out_b);
-        }
-        let self_projection = scale * scale * (ns + 1) as f64 / 2.0;
-        let rail = out_q.iter_mut().zip(&self.modal_stiffness).zip(q);
-        for (((a_q, &w2), &qk), (m, proj)) in rail.zip(self.mix.iter().zip(&self.mix_dst)) {
-            *a_q = -w2 * qk - (self_projection * m.re - scale * proj.im);
-        }
+        sleeper_ballast_forces(
+            &coefficients,
+            [zs, dzs, zb, dzb],
+            &self.mix_dst,
+            &self.mix,
+            out_s,
+            out_b,
+        );
+        let self_projection = coefficients.scale * coefficients.scale * (ns + 1) as f64 / 2.0;
+        rail_modal_forces(
+            out_q,
+            &self.modal_stiffness,
+            q,
+            &self.mix,
+            &self.mix_dst,
+            [self_projection, coefficients.scale],
+        );
     }
 
     pub(super) fn check_state_len(&self, name: &str, x: &[f64]) -> Result<(), InputError> {
@@ -389,5 +472,95 @@ impl Track {
     /// Free rail modal stiffnesses `omega_k^2` \[1/s^2\].
     pub(super) fn modal_stiffness(&self) -> &[f64] {
         &self.modal_stiffness
+    }
+}
+
+#[cfg(test)]
+mod vector_kernel_tests {
+    use super::*;
+
+    fn values(n: usize, seed: u64) -> Vec<f64> {
+        (0..n as u64)
+            .map(|i| {
+                let x = ((i * 2654435761 + seed * 40503) % 1000003) as f64 / 1000003.0 - 0.5;
+                x * 10f64.powi(((i % 11) as i32) - 5)
+            })
+            .collect()
+    }
+
+    /// The kernels of `internal_forces` (built also for AVX2, crate::simd) against the same
+    /// formulas written per entry: equal to the bit, whichever version the processor runs.
+    #[test]
+    fn spring_kernels_are_the_scalar_formulas_bit_for_bit() {
+        let (nm, ns) = (61, 71);
+        let (q, dq) = (values(nm, 1), values(nm, 2));
+        let (zs, dzs, zb, dzb) = (values(ns, 3), values(ns, 4), values(ns, 5), values(ns, 6));
+        let [kp, cp] = [6.5e7, 7.5e4];
+        let mut mix = vec![Complex64::new(f64::NAN, f64::NAN); ns];
+        fill_pad_mix(&mut mix, &q, &dq, &zs, &dzs, [kp, cp]);
+        for i in 0..ns {
+            let re = if i < nm { kp * q[i] + cp * dq[i] } else { 0.0 };
+            let im = kp * zs[i] + cp * dzs[i];
+            assert_eq!(
+                (mix[i].re.to_bits(), mix[i].im.to_bits()),
+                (re.to_bits(), im.to_bits())
+            );
+        }
+        let dst: Vec<Complex64> = values(ns, 7)
+            .iter()
+            .zip(values(ns, 8))
+            .map(|(&a, b)| Complex64::new(a, b))
+            .collect();
+        let c = SpringCoefficients {
+            pad: [kp, cp],
+            ballast: [1.2e8, 5.9e4],
+            subgrade: [6.5e7, 3.1e4],
+            shear: [7.8e7 / 683.0, 8.0e4 / 683.0],
+            inv_mass: [1.0 / 125.5, 1.0 / 683.0],
+            scale: 0.0625,
+        };
+        let (mut out_s, mut out_b) = (vec![0.0; ns], vec![0.0; ns]);
+        sleeper_ballast_forces(
+            &c,
+            [&zs, &dzs, &zb, &dzb],
+            &dst,
+            &mix,
+            &mut out_s,
+            &mut out_b,
+        );
+        let at = |x: &[f64], i: isize| {
+            if (0..ns as isize).contains(&i) {
+                x[i as usize]
+            } else {
+                0.0
+            }
+        };
+        for i in 0..ns {
+            let f_rs = c.scale * dst[i].re - mix[i].im;
+            let f_sb = c.ballast[0] * (zs[i] - zb[i]) + c.ballast[1] * (dzs[i] - dzb[i]);
+            let f_bf = c.subgrade[0] * zb[i] + c.subgrade[1] * dzb[i];
+            let j = i as isize;
+            let shear = c.shear[0] * (2.0 * zb[i] - at(&zb, j - 1) - at(&zb, j + 1))
+                + c.shear[1] * (2.0 * dzb[i] - at(&dzb, j - 1) - at(&dzb, j + 1));
+            let b = (f_sb - f_bf) * c.inv_mass[1] - shear;
+            assert_eq!(
+                out_s[i].to_bits(),
+                ((f_rs - f_sb) * c.inv_mass[0]).to_bits(),
+                "s {i}"
+            );
+            assert_eq!(
+                out_b[i].to_bits(),
+                b.to_bits(),
+                "b {i} ({})",
+                crate::simd::active_level()
+            );
+        }
+        let w2 = values(nm, 9);
+        let mut out_q = vec![0.0; nm];
+        rail_modal_forces(&mut out_q, &w2, &q, &mix, &dst, [2.3, c.scale]);
+        for k in 0..nm {
+            let e = -w2[k] * q[k] - (2.3 * mix[k].re - c.scale * dst[k].im);
+            assert_eq!(out_q[k].to_bits(), e.to_bits(), "q {k}");
+        }
     }
 }

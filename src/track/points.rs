@@ -130,10 +130,7 @@ impl Track {
             // Four wheelsets (the locomotive): one pass over the modes, the terms added in the
             // order of the general loop below (the same sums, bit for bit).
             let w = [f0, f1, f2, f3].map(|f| RAIL_SHARE * f);
-            let shapes = s0.iter().zip(s1).zip(s2.iter().zip(s3));
-            for (ak, ((z0, z1), (z2, z3))) in a[..nm].iter_mut().zip(shapes) {
-                *ak = *ak + w[0] * z0 + w[1] * z1 + w[2] * z2 + w[3] * z3;
-            }
+            add_four_point_loads(&mut a[..nm], w, [s0, s1, s2, s3]);
             return Ok(());
         }
         for (j, &force) in forces_n.iter().enumerate() {
@@ -203,5 +200,40 @@ impl Track {
             ));
         }
         Ok(())
+    }
+}
+
+/// `a_k += w_0 Z_0k + w_1 Z_1k + w_2 Z_2k + w_3 Z_3k`: four point loads projected on the modes in
+/// one pass, the terms added in wheel order. Compiled also for AVX2 ([`crate::simd`]).
+#[multiversion::multiversion(targets("x86_64+avx+avx2"))]
+fn add_four_point_loads(a: &mut [f64], w: [f64; 4], [s0, s1, s2, s3]: [&[f64]; 4]) {
+    let shapes = s0.iter().zip(s1).zip(s2.iter().zip(s3));
+    for (ak, ((z0, z1), (z2, z3))) in a.iter_mut().zip(shapes) {
+        *ak = *ak + w[0] * z0 + w[1] * z1 + w[2] * z2 + w[3] * z3;
+    }
+}
+
+#[cfg(test)]
+mod vector_kernel_tests {
+    use super::*;
+
+    /// The four-load projection (built also for AVX2, crate::simd) against the sum written per
+    /// mode, in wheel order: equal to the bit.
+    #[test]
+    fn four_point_loads_are_the_scalar_sum_bit_for_bit() {
+        let n = 71;
+        let v = |seed: u64| -> Vec<f64> {
+            (0..n as u64)
+                .map(|i| ((i * 7919 + seed * 104729) % 2003) as f64 / 1001.5 - 1.0)
+                .collect()
+        };
+        let (a0, s) = (v(1), [v(2), v(3), v(4), v(5)]);
+        let w = [1.1e5, -3.3e4, 7.7e5, 2.2e3];
+        let mut a = a0.clone();
+        add_four_point_loads(&mut a, w, [&s[0], &s[1], &s[2], &s[3]]);
+        for k in 0..n {
+            let e = a0[k] + w[0] * s[0][k] + w[1] * s[1][k] + w[2] * s[2][k] + w[3] * s[3][k];
+            assert_eq!(a[k].to_bits(), e.to_bits(), "mode {k}");
+        }
     }
 }

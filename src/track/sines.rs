@@ -49,6 +49,7 @@ impl Phasors {
 }
 
 /// `sum_{k=1..n} coef[k-1] sin(k theta)`.
+#[multiversion::multiversion(targets("x86_64+avx+avx2"))]
 pub fn sine_series(theta: f64, coef: &[f64]) -> f64 {
     let mut p = Phasors::new(theta);
     let mut acc = [0.0; LANES];
@@ -67,6 +68,7 @@ pub fn sine_series(theta: f64, coef: &[f64]) -> f64 {
 }
 
 /// Two series with the same sines: `(sum a_k sin(k theta), sum b_k sin(k theta))`.
+#[multiversion::multiversion(targets("x86_64+avx+avx2"))]
 pub(crate) fn sine_series_pair(theta: f64, a: &[f64], b: &[f64]) -> (f64, f64) {
     let n = a.len().min(b.len());
     let (a, b) = (&a[..n], &b[..n]);
@@ -94,6 +96,7 @@ pub(crate) fn sine_series_pair(theta: f64, a: &[f64], b: &[f64]) -> (f64, f64) {
 /// (times `weight`) and one phasor per block, advanced by the block step, so every entry is one
 /// product of two phasors (independent of the others) and the only chain is the block phasor's
 /// (the same rotations, with the same error, as the lanes of [`sine_series`]).
+#[multiversion::multiversion(targets("x86_64+avx+avx2"))]
 pub(crate) fn fill_sines(theta: f64, weight: f64, out: &mut [f64]) {
     let p = Phasors::new(theta);
     let (ws, wc) = (p.s.map(|s| weight * s), p.c.map(|c| weight * c));
@@ -113,6 +116,7 @@ pub(crate) fn fill_sines(theta: f64, weight: f64, out: &mut [f64]) {
 }
 
 /// `out[k-1] += weight sin(k theta)` for `k = 1..out.len()` (projection of a point force).
+#[multiversion::multiversion(targets("x86_64+avx+avx2"))]
 pub(crate) fn add_sines(theta: f64, weight: f64, out: &mut [f64]) {
     let mut p = Phasors::new(theta);
     let mut blocks = out.chunks_exact_mut(LANES);
@@ -128,6 +132,7 @@ pub(crate) fn add_sines(theta: f64, weight: f64, out: &mut [f64]) {
 }
 
 /// `sum_k a_k b_k` with `LANES` partial sums (vectorises).
+#[multiversion::multiversion(targets("x86_64+avx+avx2"))]
 pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
     let mut acc = [0.0; LANES];
     let (ca, cb) = (a.chunks_exact(LANES), b.chunks_exact(LANES));

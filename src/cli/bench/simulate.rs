@@ -108,8 +108,13 @@ pub fn run(repeats: usize, durations: &[f64]) -> anyhow::Result<()> {
     let base = Scenario::default();
     println!(
         "bench simulate: default scenario ({} km/h, class {}, step {} s, {} Hz output), track \
-         model {:?}, one thread",
-        base.speed_kmh, base.irregularity.class, base.step_s, base.sample_rate_hz, base.track.model
+         model {:?}, one thread, vector loops {}",
+        base.speed_kmh,
+        base.irregularity.class,
+        base.step_s,
+        base.sample_rate_hz,
+        base.track.model,
+        locogear::simd::active_level()
     );
     // (duration, whole-loop and median-segment CPU per step)
     let mut per_step: Vec<(f64, f64, f64)> = Vec::new();

@@ -1,0 +1,34 @@
+//! Run-time choice of the vector width of the hot loops (track, integrator, mode shapes).
+//!
+//! The binaries and the FMU libraries are built for the baseline x86-64 (SSE2, two `f64` per
+//! instruction) so that they run on any x86-64 processor. The loops that dominate a time step
+//! (the track's spring forces, the integrator's update and finiteness check, the rail mode
+//! shapes under the wheels and their projections) are compiled a second time for AVX2 (four
+//! `f64` per instruction) with the `multiversion` crate, which selects the version once per
+//! function at its first call from the processor's CPUID (`is_x86_feature_detected!`, cached in
+//! an atomic). Other processors and architectures run the baseline version.
+//!
+//! **The same bits either way.** Rust never contracts `a * b + c` into a fused multiply-add,
+//! and none of these loops reorders a sum (a reduction runs in explicit partial sums, the same
+//! lanes in both versions), so every entry is the same sequence of roundings in both versions:
+//! a run gives bit-identical responses on a processor with AVX2 and on one without. The unit
+//! tests `vector_kernel_tests` check each kernel against its formula written per entry, to the
+//! bit, on whichever version the test machine runs; `locogear simulate` wrote the same
+//! responses.csv byte for byte before and after the kernels were multiversioned.
+//!
+//! The cache of the choice is the one process-wide state: written once with a value that only
+//! depends on the processor, it is the same for every FMU instance (like the standard library's
+//! own feature-detection cache), so instances stay independent.
+
+/// The widest vector extension the multiversioned loops use on this processor: `"avx2"` or
+/// `"baseline"` (SSE2 on x86-64, the architecture's default elsewhere).
+pub fn active_level() -> &'static str {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("avx")
+        {
+            return "avx2";
+        }
+    }
+    "baseline"
+}
