@@ -36,8 +36,8 @@
 
 use std::f64::consts::PI;
 
+use ndarray::Array2;
 use ndarray::linalg::general_mat_mul;
-use ndarray::{Array2, ArrayView1, ArrayViewMut1, Zip};
 
 use crate::InputError;
 
@@ -280,9 +280,9 @@ impl Decimator {
         let l = self.block.nrows() as u64;
         // Row i at (i - 1) mod L of the block (struct doc); the block ends with i = b L.
         let r = ((newest + l - 1) % l) as usize;
-        self.block
-            .slice_mut(ndarray::s![r, ..w])
-            .assign(&ArrayView1::from(row));
+        let padded = self.block.ncols();
+        let rows = self.block.as_slice_mut().expect("standard layout");
+        rows[r * padded..r * padded + w].copy_from_slice(row);
         let block_done = newest % l == 0;
         let open = self.tap_matrix.nrows();
         if block_done {
@@ -342,15 +342,19 @@ impl Decimator {
             // Summed block by block in push: output `next_out` is row `base + p` of `pending`,
             // `p = next_out - base_out`. An output completed before the end of its block (at row
             // `last`) still needs the block's rows so far, `r < last mod L`, times `T[p][r]`.
+            // Plain row slices of the standard-layout matrices (no view per row).
             let p = (self.next_out as i64 - self.base_out) as usize;
-            let mut acc = ArrayViewMut1::from(&mut self.acc[..]);
-            acc.assign(&self.pending.slice(ndarray::s![self.base + p, ..w]));
+            let padded = self.block.ncols();
+            let sums = self.pending.as_slice().expect("standard layout");
+            let start = (self.base + p) * padded;
+            self.acc.copy_from_slice(&sums[start..start + w]);
             let filled = (last % self.block.nrows() as u64) as usize;
-            for r in 0..filled {
+            let rows = self.block.as_slice().expect("standard layout");
+            for (r, row) in rows.chunks_exact(padded).take(filled).enumerate() {
                 let h = self.tap_matrix[[p, r]];
-                Zip::from(&mut acc)
-                    .and(self.block.slice(ndarray::s![r, ..w]))
-                    .for_each(|a, &x| *a += h * x);
+                for (a, &x) in self.acc.iter_mut().zip(&row[..w]) {
+                    *a += h * x;
+                }
             }
         } else {
             self.acc.iter_mut().for_each(|a| *a = 0.0);
