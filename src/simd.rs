@@ -32,3 +32,17 @@ pub fn active_level() -> &'static str {
     }
     "baseline"
 }
+
+/// Test inputs for the kernels' bit-for-bit checks: `n` entries of both signs spread over
+/// `2 half_decades + 1` decades (`seed` picks the sequence), so that a reordered or fused
+/// operation would change some last bit; use a length that is not a multiple of any vector width.
+#[cfg(test)]
+pub(crate) fn scattered_values(n: usize, seed: u64, half_decades: i32) -> Vec<f64> {
+    let period = 2 * half_decades as u64 + 1;
+    (0..n as u64)
+        .map(|i| {
+            let x = ((i * 2654435761 + seed * 40503) % 1000003) as f64 / 1000003.0 - 0.5;
+            x * 10f64.powi((i % period) as i32 - half_decades)
+        })
+        .collect()
+}

@@ -353,15 +353,8 @@ fn maybe_all_finite(u: &[f64], v: &[f64], a: &[f64]) -> bool {
 mod vector_kernel_tests {
     use super::*;
 
-    /// Entries of every sign and scale (and a length that is not a multiple of any vector width),
-    /// so that a reordered or fused operation would change some last bit.
     fn values(n: usize, seed: u64) -> Vec<f64> {
-        (0..n as u64)
-            .map(|i| {
-                let x = ((i * 2654435761 + seed * 40503) % 1000003) as f64 / 1000003.0 - 0.5;
-                x * 10f64.powi(((i % 13) as i32) - 6)
-            })
-            .collect()
+        crate::simd::scattered_values(n, seed, 6)
     }
 
     #[test]

@@ -480,12 +480,7 @@ mod vector_kernel_tests {
     use super::*;
 
     fn values(n: usize, seed: u64) -> Vec<f64> {
-        (0..n as u64)
-            .map(|i| {
-                let x = ((i * 2654435761 + seed * 40503) % 1000003) as f64 / 1000003.0 - 0.5;
-                x * 10f64.powi(((i % 11) as i32) - 5)
-            })
-            .collect()
+        crate::simd::scattered_values(n, seed, 5)
     }
 
     /// The kernels of `internal_forces` (built also for AVX2, crate::simd) against the same
