@@ -222,11 +222,7 @@ mod vector_kernel_tests {
     #[test]
     fn four_point_loads_are_the_scalar_sum_bit_for_bit() {
         let n = 71;
-        let v = |seed: u64| -> Vec<f64> {
-            (0..n as u64)
-                .map(|i| ((i * 7919 + seed * 104729) % 2003) as f64 / 1001.5 - 1.0)
-                .collect()
-        };
+        let v = |seed: u64| crate::simd::scattered_values(n, seed, 3);
         let (a0, s) = (v(1), [v(2), v(3), v(4), v(5)]);
         let w = [1.1e5, -3.3e4, 7.7e5, 2.2e3];
         let mut a = a0.clone();
