@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 use super::dofs::{self, AXLES, BODY_DOFS, BOGIES, CARBODY, ROT, X, Z};
 use super::kinematics::BodyPoint;
 use super::params::{GRAVITY_M_S2, VehicleParams};
-use super::suspension::Connection;
+use super::suspension::{Connection, SLOTS, SuspensionSlots};
 use crate::InputError;
 use crate::drive::{DriveInputs, MeshState};
 
@@ -101,8 +101,12 @@ pub struct Vehicle {
     params: VehicleParams,
     layout: MotorLayout,
     mass: [f64; BODY_DOFS],
-    gravity: [f64; BODY_DOFS],
     connections: Vec<Connection>,
+    /// `connections` laid out for the force loop (built once).
+    suspension: SuspensionSlots,
+    /// Weight of each body coordinate (N; zero but for the vertical ones), padded to the loop's
+    /// arrays.
+    gravity_slots: [f64; SLOTS],
     pinion_point: [BodyPoint; AXLES],
     coupler_point: BodyPoint,
 }
@@ -140,6 +144,9 @@ impl Vehicle {
             }
         }
         let connections = Self::build_connections(&params, &layout);
+        let suspension = SuspensionSlots::new(&connections);
+        let mut gravity_slots = [0.0; SLOTS];
+        gravity_slots[..BODY_DOFS].copy_from_slice(&gravity);
         let pinion_point = std::array::from_fn(|k| {
             let (s, c) = layout.line_of_centres_rad[k].sin_cos();
             let r = layout.centre_distance_m - params.motor_cg_from_axle_m;
@@ -154,8 +161,9 @@ impl Vehicle {
             params,
             layout,
             mass,
-            gravity,
             connections,
+            suspension,
+            gravity_slots,
             pinion_point,
             coupler_point,
         })
@@ -279,11 +287,16 @@ impl Vehicle {
     }
 
     /// Generalised forces of suspension and gravity only, written (not added) into `f`.
+    ///
+    /// The connections' loop runs on padded copies of the coordinates ([`SuspensionSlots`]):
+    /// the same sums as adding each [`Connection`] in turn, without branches or bounds checks.
     pub(crate) fn internal_forces(&self, u: &[f64], v: &[f64], f: &mut [f64]) {
-        f[..BODY_DOFS].copy_from_slice(&self.gravity);
-        for c in &self.connections {
-            c.add_forces(u, v, f);
-        }
+        let (mut u_slots, mut v_slots) = ([0.0; SLOTS], [0.0; SLOTS]);
+        u_slots[..BODY_DOFS].copy_from_slice(&u[..BODY_DOFS]);
+        v_slots[..BODY_DOFS].copy_from_slice(&v[..BODY_DOFS]);
+        let mut f_slots = self.gravity_slots;
+        self.suspension.add_forces(&u_slots, &v_slots, &mut f_slots);
+        f[..BODY_DOFS].copy_from_slice(&f_slots[..BODY_DOFS]);
     }
 
     /// Adds the generalised forces of the external loads to `f`.
