@@ -139,8 +139,9 @@ pub(crate) type Emit<'a, E> = dyn FnMut(f64, &[f64]) -> Result<(), E> + 'a;
 
 /// Streaming decimator of rows of `width` channels (module doc). Push the rows of a uniformly
 /// sampled record in time order with [`Decimator::push`], then call [`Decimator::finish`] once;
-/// both hand every output row to `emit` as soon as it is complete (output `k` waits for `D` rows
-/// after input `k M`, and is emitted by the push of that row).
+/// both hand every output row to `emit`, in order, once its block is complete (output `k` waits
+/// for the `D` rows after input `k M` and is emitted by the push that ends their block, at most
+/// `L - 1` rows later; [`Decimator::finish`] emits the rest).
 ///
 /// The running sums of the open outputs are updated once per block of `L = B M` input rows, as
 /// one small matrix product (docs/model.md section 11.5): with `D = q M` (whole `q`, module doc),
@@ -150,10 +151,10 @@ pub(crate) type Emit<'a, E> = dyn FnMut(f64, &[f64]) -> Result<(), E> + 'a;
 /// `S[2q+B x width] += T[2q+B x L] X[L x width]` (the `matrixmultiply` kernels through
 /// `ndarray`, which pick the widest SIMD the processor has at run time; the width is padded with
 /// zero channels to a multiple of [`WIDTH_MULTIPLE`] so that no kernel works on a partial tile).
-/// The block completes the outputs up to `b B - q`. The outputs complete within a block (at
-/// its rows `M`, `2 M`, .., `(B - 1) M`) are emitted at once, their sums plus the block's rows
-/// so far times their taps (at most `(B - 1) M` rows of `width` multiply-adds). The sums differ
-/// from row-by-row ones only by rounding (another order of the additions). Each row of a block
+/// The block completes the outputs up to `b B - q`, which are emitted after its product (an
+/// output whose window ends inside a block has zero taps for the block's later rows, so the
+/// product gives its sum). The sums differ from row-by-row ones only by rounding (another order
+/// of the additions). Each row of a block
 /// is multiplied by the taps of all `2 q + B` outputs, zero for the outputs whose window it is
 /// not in, so a non-finite input makes those outputs NaN too (a run stops at a non-finite state
 /// before it records it).
@@ -283,20 +284,18 @@ impl Decimator {
         let padded = self.block.ncols();
         let rows = self.block.as_slice_mut().expect("standard layout");
         rows[r * padded..r * padded + w].copy_from_slice(row);
-        let block_done = newest % l == 0;
-        let open = self.tap_matrix.nrows();
-        if block_done {
-            let mut sums = self
-                .pending
-                .slice_mut(ndarray::s![self.base..self.base + open, ..]);
-            general_mat_mul(1.0, &self.tap_matrix, &self.block, 1.0, &mut sums);
+        if newest % l != 0 {
+            return Ok(());
         }
+        // The block is complete: its product completes the outputs whose window ends in it.
+        let open = self.tap_matrix.nrows();
+        let mut sums = self
+            .pending
+            .slice_mut(ndarray::s![self.base..self.base + open, ..]);
+        general_mat_mul(1.0, &self.tap_matrix, &self.block, 1.0, &mut sums);
         let (m, d) = (self.factor as u64, self.delay() as u64);
         while self.next_out * m + d <= newest {
             self.emit_next(newest, false, emit)?;
-        }
-        if !block_done {
-            return Ok(());
         }
         // The next block's window: B rows down, its last B rows (new outputs) zero.
         self.base += OUTPUTS_PER_BLOCK;
@@ -339,23 +338,13 @@ impl Decimator {
         let centre = (self.next_out * m) as i64;
         let w = self.width;
         if !at_end && centre - d >= 0 {
-            // Summed block by block in push: output `next_out` is row `base + p` of `pending`,
-            // `p = next_out - base_out`. An output completed before the end of its block (at row
-            // `last`) still needs the block's rows so far, `r < last mod L`, times `T[p][r]`.
-            // Plain row slices of the standard-layout matrices (no view per row).
+            // Summed block by block in push, which calls this at the end of a block only:
+            // output `next_out` is row `base + p` of `pending`, `p = next_out - base_out`.
             let p = (self.next_out as i64 - self.base_out) as usize;
             let padded = self.block.ncols();
             let sums = self.pending.as_slice().expect("standard layout");
             let start = (self.base + p) * padded;
             self.acc.copy_from_slice(&sums[start..start + w]);
-            let filled = (last % self.block.nrows() as u64) as usize;
-            let rows = self.block.as_slice().expect("standard layout");
-            for (r, row) in rows.chunks_exact(padded).take(filled).enumerate() {
-                let h = self.tap_matrix[[p, r]];
-                for (a, &x) in self.acc.iter_mut().zip(&row[..w]) {
-                    *a += h * x;
-                }
-            }
         } else {
             self.acc.iter_mut().for_each(|a| *a = 0.0);
             let last_i = last as i64;
