@@ -65,12 +65,23 @@ fn assert_empty(dir: &Path) {
 /// Starts a long co-simulation, waits (bounded polling of the file system) until it has unpacked
 /// into its private TMPDIR, sends `signal` and returns its exit status once it ends.
 fn interrupted_cosim(signal: &str) -> (Option<i32>, String) {
+    let ssp = system_ssp();
+    interrupted(
+        &["cosim", "--ssp", ssp.to_str().unwrap(), "--stop", "20"],
+        signal,
+    )
+}
+
+/// `locogear ARGS --out DIR` (a command that co-simulates), interrupted by `signal` once it has
+/// unpacked FMUs into its private TMPDIR; checks that the folders are gone and DIR was not
+/// written, and returns the exit status and stderr.
+fn interrupted(args: &[&str], signal: &str) -> (Option<i32>, String) {
     let tmp = tempfile::tempdir().unwrap();
     let out = tempfile::tempdir().unwrap();
     let out_dir = out.path().join("run");
-    let ssp = system_ssp();
     let mut child = Command::new(env!("CARGO_BIN_EXE_locogear"))
-        .args(["cosim", "--ssp", ssp.to_str().unwrap(), "--stop", "20"])
+        .args(args)
+        .current_dir(repo())
         .arg("--out")
         .arg(&out_dir)
         .env("TMPDIR", tmp.path())
@@ -87,7 +98,7 @@ fn interrupted_cosim(signal: &str) -> (Option<i32>, String) {
     };
     while !unpacked() {
         assert!(Instant::now() < deadline, "no temporary folder after 60 s");
-        assert!(child.try_wait().unwrap().is_none(), "cosim ended early");
+        assert!(child.try_wait().unwrap().is_none(), "{args:?} ended early");
         std::thread::sleep(Duration::from_millis(5));
     }
     let status = Command::new("kill")
@@ -102,7 +113,7 @@ fn interrupted_cosim(signal: &str) -> (Option<i32>, String) {
         }
         if Instant::now() > deadline {
             child.kill().unwrap();
-            panic!("cosim did not stop within 60 s of {signal}");
+            panic!("{args:?} did not stop within 60 s of {signal}");
         }
         std::thread::sleep(Duration::from_millis(5));
     };
@@ -123,6 +134,32 @@ fn sigterm_removes_the_temporary_folders_and_exits_143() {
 #[test]
 fn sigint_removes_the_temporary_folders_and_exits_130() {
     let (code, message) = interrupted_cosim("-INT");
+    assert_eq!(code, Some(130), "{message}");
+    assert!(message.contains("stopped by SIGINT"), "{message}");
+}
+
+#[test]
+fn sigint_stops_a_cosim_study_and_removes_its_temporary_folders() {
+    // Two long cases on one thread: the signal comes while the first co-simulates; the study
+    // stops at the next communication step (its FMU folders deleted), starts no other case and
+    // writes nothing.
+    let ssp = system_ssp();
+    let (code, message) = interrupted(
+        &[
+            "study",
+            "--system",
+            ssp.to_str().unwrap(),
+            "--cases",
+            "2",
+            "--replicas",
+            "1",
+            "--jobs",
+            "1",
+            "--duration",
+            "30",
+        ],
+        "-INT",
+    );
     assert_eq!(code, Some(130), "{message}");
     assert!(message.contains("stopped by SIGINT"), "{message}");
 }

@@ -10,11 +10,12 @@ use indicatif::{ProgressBar, ProgressStyle};
 use locogear::study::output::summary;
 use locogear::study::{
     CrackGrowth, ReplicatedStudy, Solver, StudyConfig, StudyError, StudyFlags, StudyProgress,
-    run_replicated,
+    run_replicated_until,
 };
 use locogear::vehicle::SpeedProfileKind;
 
 use super::BadInput;
+use super::interrupt::Interrupt;
 
 /// Arguments of `locogear study`.
 #[derive(Debug, clap::Args)]
@@ -257,11 +258,28 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             .into());
         }
     }
+    // The co-simulation unpacks FMUs into temporary folders: a signal then stops the study at
+    // the next communication step so that they are deleted (exit 130 / 143). The monolithic
+    // solver holds nothing outside the process, so the signals keep their default there.
+    let interrupt = plan
+        .iter()
+        .any(|(cfg, _)| cfg.solver == Solver::Cosim)
+        .then(Interrupt::install)
+        .transpose()?;
+    let cancelled = || interrupt.as_ref().is_some_and(Interrupt::is_set);
     let start = std::time::Instant::now();
     let mut done = Vec::new();
     for (i, (cfg, out)) in plan.iter().enumerate() {
         let label = format!("study {} ({}/{})", cfg.growth, i + 1, plan.len());
-        let result = run_with_progress(cfg, &label)?;
+        let result = run_with_progress(cfg, &label, &cancelled).map_err(|e| {
+            match (e.downcast_ref::<StudyError>(), &interrupt) {
+                (Some(StudyError::Cancelled { .. }), Some(interrupt)) => match interrupt.check() {
+                    Err(stopped) => anyhow::Error::new(stopped),
+                    Ok(()) => e,
+                },
+                _ => e,
+            }
+        })?;
         // The error names the file and the cause.
         locogear::study::output::write_all(&result.replicas[0], out)?;
         if cfg.detection.replicas > 1 {
@@ -288,7 +306,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 }
 
 /// Runs one study with a progress bar on a terminal, else a line per completed run on stderr.
-fn run_with_progress(cfg: &StudyConfig, label: &str) -> anyhow::Result<ReplicatedStudy> {
+fn run_with_progress(
+    cfg: &StudyConfig,
+    label: &str,
+    cancelled: &(dyn Fn() -> bool + Sync),
+) -> anyhow::Result<ReplicatedStudy> {
     let tty = std::io::stderr().is_terminal();
     let bar = if tty {
         let bar = ProgressBar::new(1000);
@@ -321,7 +343,7 @@ fn run_with_progress(cfg: &StudyConfig, label: &str) -> anyhow::Result<Replicate
             eprintln!("{msg}");
         }
     };
-    let result = run_replicated(cfg, &progress).map_err(study_error);
+    let result = run_replicated_until(cfg, &progress, cancelled).map_err(study_error);
     bar.finish_and_clear();
     result
 }

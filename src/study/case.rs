@@ -90,6 +90,21 @@ pub fn run_case(
     solver: &dyn CaseSolver,
     progress: &mut dyn FnMut(f64),
 ) -> Result<CaseResult, StudyError> {
+    run_case_until(cfg, case, solver, progress, &super::solver::never)
+}
+
+/// [`run_case`] that stops with [`StudyError::Cancelled`] when `cancelled` is true before the
+/// case starts or, for a solver that checks it ([`CaseSolver::run`]), while it runs.
+pub fn run_case_until(
+    cfg: &StudyConfig,
+    case: &StudyCase,
+    solver: &dyn CaseSolver,
+    progress: &mut dyn FnMut(f64),
+    cancelled: super::solver::Cancelled<'_>,
+) -> Result<CaseResult, StudyError> {
+    if cancelled() {
+        return Err(StudyError::Cancelled { case: case.index });
+    }
     let start = Instant::now();
     let scenario = case_scenario(cfg, case);
     let table = TvmsTable::build(&scenario.gear, &case.crack, &scenario.table)
@@ -104,7 +119,7 @@ pub fn run_case(
     // and the tachometer.
     let keep = super::solver::kept_columns(&wanted_channels(cfg));
     let run = solver
-        .run(&scenario, &keep, progress)
+        .run(&scenario, &keep, progress, cancelled)
         .map_err(|e| e.in_case(case.index))?;
     if let Some(dir) = &cfg.keep_responses {
         keep_responses(cfg, case.index, &run.channels, dir)?;

@@ -42,7 +42,9 @@ pub use cases::{StudyCase, build_cases};
 pub use config::{CrackGrowth, StudyConfig};
 pub use flags::{FlagError, StudyFlags};
 pub use ranking::IndicatorTrend;
-pub use replicas::{ReplicatedStudy, StudyProgress, collect_replicated, run_replicated};
+pub use replicas::{
+    ReplicatedStudy, StudyProgress, collect_replicated, run_replicated, run_replicated_until,
+};
 pub use solver::{CaseSolver, Solver};
 pub use sweep::{StudyResult, collect, run_study};
 
@@ -87,6 +89,14 @@ pub enum StudyError {
     /// The run did not record a channel the study needs.
     #[error("the run has no channel '{0}'")]
     MissingChannel(String),
+    /// The study's cancellation check turned true ([`replicas::run_replicated_until`]): the
+    /// running co-simulations stopped at their next communication step, their FMU instances
+    /// freed and their temporary folders deleted; no case after it was started.
+    #[error("cancelled during case {case}")]
+    Cancelled {
+        /// The case that was running or about to start.
+        case: usize,
+    },
     /// The thread pool could not be built.
     #[error("cannot build the study thread pool: {0}")]
     Pool(String),
@@ -119,6 +129,7 @@ impl StudyError {
         match self {
             Self::Sim { source, .. } => Self::Sim { case, source },
             Self::CaseInput { source, .. } => Self::CaseInput { case, source },
+            Self::Cancelled { .. } => Self::Cancelled { case },
             other => other,
         }
     }

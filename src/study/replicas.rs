@@ -10,7 +10,7 @@ use std::time::Instant;
 use rayon::prelude::*;
 
 use super::StudyError;
-use super::case::{CaseResult, run_case};
+use super::case::{CaseResult, run_case_until};
 use super::cases::{StudyCase, build_cases};
 use super::config::StudyConfig;
 use super::detection::{IndicatorDetection, indicator_detection};
@@ -87,6 +87,18 @@ pub fn run_replicated(
     cfg: &StudyConfig,
     progress: &(dyn Fn(&StudyProgress) + Sync),
 ) -> Result<ReplicatedStudy, StudyError> {
+    run_replicated_until(cfg, progress, &super::solver::never)
+}
+
+/// [`run_replicated`] that stops with [`StudyError::Cancelled`] once `cancelled` is true: no
+/// case starts after that, and a running co-simulation stops at its next communication step
+/// with its FMU instances freed and its temporary folders deleted (a monolithic case runs to
+/// its end). The CLI passes its signal flag.
+pub fn run_replicated_until(
+    cfg: &StudyConfig,
+    progress: &(dyn Fn(&StudyProgress) + Sync),
+    cancelled: super::solver::Cancelled<'_>,
+) -> Result<ReplicatedStudy, StudyError> {
     let cases = build_cases(cfg)?;
     let solver = cfg.runner()?;
     let replicas = cfg.detection.replicas;
@@ -130,9 +142,13 @@ pub fn run_replicated(
         runs.par_iter()
             .enumerate()
             .map(|(i, &(r, c))| {
-                let out = run_case(&configs[r], &cases[c], solver.as_ref(), &mut |f| {
-                    report(i, f, false)
-                });
+                let out = run_case_until(
+                    &configs[r],
+                    &cases[c],
+                    solver.as_ref(),
+                    &mut |f| report(i, f, false),
+                    cancelled,
+                );
                 report(i, 1.0, true);
                 out
             })

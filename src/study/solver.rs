@@ -69,16 +69,27 @@ fn kept_channels(keep: &[usize]) -> Channels {
     }
 }
 
+/// A check that stops a study when it turns true ([`super::replicas::run_replicated_until`]).
+pub type Cancelled<'a> = &'a (dyn Fn() -> bool + Sync);
+
+/// Never cancels.
+pub(crate) fn never() -> bool {
+    false
+}
+
 /// Runs one scenario to its channels. `progress` receives the completed fraction (0 to 1).
 pub trait CaseSolver: Sync {
     /// Simulates `scenario`, keeping in memory only the columns `keep` of [`channel_specs`]
     /// ([`kept_columns`]: what the indicators analyse); the other channels are computed and
-    /// dropped row by row, so a long case holds a few columns, not every channel.
+    /// dropped row by row, so a long case holds a few columns, not every channel. A solver that
+    /// holds outside resources (the co-simulation's FMU instances and temporary folders) checks
+    /// `cancelled` as it runs and returns [`StudyError::Cancelled`] once it is true, freed.
     fn run(
         &self,
         scenario: &Scenario,
         keep: &[usize],
         progress: &mut dyn FnMut(f64),
+        cancelled: Cancelled<'_>,
     ) -> Result<RunResult, StudyError>;
 }
 
@@ -87,11 +98,14 @@ pub trait CaseSolver: Sync {
 pub(crate) struct StandaloneSolver;
 
 impl CaseSolver for StandaloneSolver {
+    /// Runs to the end whatever `cancelled` says: the monolithic model holds nothing outside
+    /// the process (the study checks before each case).
     fn run(
         &self,
         scenario: &Scenario,
         keep: &[usize],
         progress: &mut dyn FnMut(f64),
+        _cancelled: Cancelled<'_>,
     ) -> Result<RunResult, StudyError> {
         let mut sink = SelectedChannels::new(kept_channels(keep), keep.to_vec());
         let summary = run_scenario_into(scenario, progress, &mut sink)?;
@@ -118,6 +132,7 @@ impl CaseSolver for CosimSolver {
         scenario: &Scenario,
         keep: &[usize],
         progress: &mut dyn FnMut(f64),
+        cancelled: Cancelled<'_>,
     ) -> Result<RunResult, StudyError> {
         let options = crate::cosim::CosimOptions {
             ssp: self.ssp.clone(),
@@ -130,18 +145,21 @@ impl CaseSolver for CosimSolver {
             scenario: scenario.clone(),
         };
         let mut sink = SelectedChannels::new(kept_channels(keep), keep.to_vec());
-        let r = crate::cosim::run_cosim_into(
-            &options,
-            &crate::cosim::CosimControl::default(),
-            progress,
-            &mut sink,
-        )
-        .map_err(|e| {
-            StudyError::SolverUnavailable(format!(
-                "cosim solver: {}",
-                crate::error::chain_message(&e)
-            ))
-        })?;
+        let control = crate::cosim::CosimControl {
+            cancelled,
+            ..crate::cosim::CosimControl::default()
+        };
+        let r =
+            crate::cosim::run_cosim_into(&options, &control, progress, &mut sink).map_err(|e| {
+                match e {
+                    // The case number is set by the caller (StudyError::in_case).
+                    crate::cosim::CosimError::Cancelled { .. } => StudyError::Cancelled { case: 0 },
+                    e => StudyError::SolverUnavailable(format!(
+                        "cosim solver: {}",
+                        crate::error::chain_message(&e)
+                    )),
+                }
+            })?;
         let summary = RunSummary {
             simulated_s: r.summary.simulated_s,
             wall_s: r.summary.wall_s,
