@@ -158,7 +158,7 @@ impl Zhai {
         let dt = self.dt;
         let (ca, cap) = ((0.5 + psi) * dt * dt, psi * dt * dt);
         let (cv, cvp) = ((1.0 + phi) * dt, phi * dt);
-        let state_sum = advance_state(
+        advance_state(
             &mut self.u,
             &mut self.v,
             &self.a,
@@ -177,11 +177,7 @@ impl Zhai {
         self.t = t_next;
         self.steps += 1;
         self.first_step = false;
-        // The new state's entries were summed as they were written (advance_state).
-        if state_sum.is_finite() && maybe_all_finite(&[], &[], &self.a) {
-            return Ok(());
-        }
-        self.find_non_finite(system)
+        self.check_finite(system)
     }
 
     /// Re-evaluate the current acceleration `a` at the current state, keeping `a-`: for a model
@@ -255,12 +251,6 @@ impl Zhai {
         if maybe_all_finite(&self.u, &self.v, &self.a) {
             return Ok(());
         }
-        self.find_non_finite(system)
-    }
-
-    /// The first non-finite entry of u, v, a as an error, or `Ok` if there is none (a cheap test
-    /// that failed on an overflow of finite entries).
-    fn find_non_finite<S: SecondOrderSystem>(&self, system: &S) -> Result<(), StepError<S::Error>> {
         for (quantity, values) in [
             ("displacement", &self.u),
             ("velocity", &self.v),
@@ -324,38 +314,17 @@ impl Zhai {
 /// and the last (`a_prev`), with `c = [dt, (1/2 + psi) dt^2, psi dt^2, (1 + phi) dt, phi dt]`:
 /// `u += v dt + c1 a - c2 a_prev`, `v += c3 a - c4 a_prev` (docs/model.md section 8).
 ///
-/// Returns the sum of the new `u` and `v` entries, in eight partial sums as
-/// [`maybe_all_finite`] adds them: finite only if every new entry is, so the step's finiteness
-/// check reads the accelerations alone and not the state again.
-///
 /// Compiled also for AVX2 and chosen at run time ([`crate::simd`]); each entry is the same
 /// sequence of roundings in every version.
 #[multiversion::multiversion(targets("x86_64+avx+avx2"))]
-fn advance_state(u: &mut [f64], v: &mut [f64], a: &[f64], a_prev: &[f64], c: [f64; 5]) -> f64 {
+fn advance_state(u: &mut [f64], v: &mut [f64], a: &[f64], a_prev: &[f64], c: [f64; 5]) {
     let [dt, ca, cap, cv, cvp] = c;
     let n = u.len().min(v.len()).min(a.len()).min(a_prev.len());
     let (u, v, a, a_prev) = (&mut u[..n], &mut v[..n], &a[..n], &a_prev[..n]);
-    let update = |u: &mut f64, v: &mut f64, a: f64, ap: f64| {
-        *u += *v * dt + ca * a - cap * ap;
-        *v += cv * a - cvp * ap;
-        *u + *v
-    };
-    let mut acc = [0.0f64; 8];
-    let mut uc = u.chunks_exact_mut(8);
-    let mut vc = v.chunks_exact_mut(8);
-    let (ac, pc) = (a.chunks_exact(8), a_prev.chunks_exact(8));
-    let (a_tail, p_tail) = (ac.remainder(), pc.remainder());
-    for (((ub, vb), ab), pb) in (&mut uc).zip(&mut vc).zip(ac).zip(pc) {
-        for j in 0..8 {
-            acc[j] += update(&mut ub[j], &mut vb[j], ab[j], pb[j]);
-        }
+    for i in 0..n {
+        u[i] += v[i] * dt + ca * a[i] - cap * a_prev[i];
+        v[i] += cv * a[i] - cvp * a_prev[i];
     }
-    let mut tail = 0.0;
-    let tails = uc.into_remainder().iter_mut().zip(vc.into_remainder());
-    for ((u, v), (&a, &ap)) in tails.zip(a_tail.iter().zip(p_tail)) {
-        tail += update(u, v, a, ap);
-    }
-    acc.iter().sum::<f64>() + tail
 }
 
 /// Whether every entry of `u`, `v` and `a` is finite, or possibly not: a sum with an infinite
@@ -396,8 +365,7 @@ mod vector_kernel_tests {
         let dt = 2e-5;
         let c = [dt, dt * dt, 0.5 * dt * dt, 1.5 * dt, 0.5 * dt];
         let (mut u, mut v) = (u0.clone(), v0.clone());
-        let sum = advance_state(&mut u, &mut v, &a, &ap, c);
-        assert!(sum.is_finite());
+        advance_state(&mut u, &mut v, &a, &ap, c);
         for i in 0..n {
             let ue = u0[i] + (v0[i] * c[0] + c[1] * a[i] - c[2] * ap[i]);
             let ve = v0[i] + (c[3] * a[i] - c[4] * ap[i]);
@@ -408,25 +376,6 @@ mod vector_kernel_tests {
                 crate::simd::active_level()
             );
             assert_eq!(v[i].to_bits(), ve.to_bits(), "v[{i}]");
-        }
-    }
-
-    #[test]
-    fn the_update_sum_sees_one_bad_entry_anywhere() {
-        // A non-finite input entry makes its new u or v non-finite, and so the returned sum.
-        let n = 251;
-        let (u0, v0, a, ap) = (values(n, 8), values(n, 9), values(n, 10), values(n, 11));
-        let c = [2e-5, 6e-10, 2e-10, 3e-5, 1e-5];
-        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-            for i in [0, 7, 8, 247, 248, 250] {
-                for which in 0..4 {
-                    let (mut u, mut v, mut a, mut ap) =
-                        (u0.clone(), v0.clone(), a.clone(), ap.clone());
-                    [&mut u, &mut v, &mut a, &mut ap][which][i] = bad;
-                    let sum = advance_state(&mut u, &mut v, &a, &ap, c);
-                    assert!(!sum.is_finite(), "{bad} in input {which} at {i}: sum {sum}");
-                }
-            }
         }
     }
 
