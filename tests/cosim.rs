@@ -365,7 +365,8 @@ fn a_sample_rate_that_is_not_a_whole_number_of_steps_is_refused() {
 #[test]
 fn a_co_simulation_hands_its_rows_over_as_it_runs() {
     // Bounded memory (issue 12 item 3): run_cosim_into hands every decimated row to the sink
-    // while the run goes, each within the decimator's delay of its communication point, so
+    // while the run goes, each within the decimator's latency of its communication point (its
+    // delay and the rest of its block of 4 M rows, Decimator::latency), so
     // nothing of the run piles up in the master or in the output path; a co-simulation that held
     // its responses until the end would have handed over no row at the first progress reports.
     // The rows and the summary statistics are those of the run held in memory, bit for bit.
@@ -393,7 +394,7 @@ fn a_co_simulation_hands_its_rows_over_as_it_runs() {
         initial_inputs: Default::default(),
     };
     let (steps, factor) = (1000usize, 10usize);
-    let delay = Decimator::new(factor, 1).unwrap().delay();
+    let latency = Decimator::new(factor, 1).unwrap().latency();
     let rows = Rc::new(Cell::new(0));
     let mut sink = Counting {
         rows: Rc::clone(&rows),
@@ -402,10 +403,10 @@ fn a_co_simulation_hands_its_rows_over_as_it_runs() {
     let mut behind = Vec::new();
     let mut progress = |f: f64| {
         // After step n the points t_0..t_{n-1} have gone through the decimator (t_n goes next):
-        // output k needs input k M + D.
+        // output k is out once input k M + latency is in.
         let n = (f * steps as f64).round() as usize;
-        let due = if n > delay {
-            (n - 1 - delay) / factor + 1
+        let due = if n > latency {
+            (n - 1 - latency) / factor + 1
         } else {
             0
         };

@@ -259,6 +259,17 @@ impl Decimator {
         (self.taps.len() - 1) / 2
     }
 
+    /// Most input rows after input `k M` that output `k` waits for before [`Decimator::push`]
+    /// emits it: the delay `D` and the rest of its block, `D + L - 1` with `L = 4 M` (struct
+    /// doc); 0 for factor 1.
+    pub fn latency(&self) -> usize {
+        if self.factor == 1 {
+            0
+        } else {
+            self.delay() + self.block.nrows() - 1
+        }
+    }
+
     /// Takes input row `row` (its `width` channels) at time `t_s`; emits the output rows it
     /// completes. An error of `emit` stops and is returned.
     pub fn push<E>(&mut self, t_s: f64, row: &[f64], emit: &mut Emit<'_, E>) -> Result<(), E> {
@@ -409,6 +420,42 @@ mod tests {
         }
         d.finish(&mut emit).unwrap();
         out
+    }
+
+    #[test]
+    fn each_output_comes_out_between_its_last_input_and_the_latency() {
+        // Output k needs input k M + D; push emits it at the end of that input's block, at
+        // most `latency` inputs after input k M, never before its window is complete.
+        for factor in [2, 5, 10] {
+            let mut d = Decimator::new(factor, 1).unwrap();
+            let (delay, latency) = (d.delay(), d.latency());
+            assert!(latency >= delay && latency < delay + 4 * factor);
+            let mut emitted = 0usize;
+            for i in 0..3000usize {
+                let mut count = |_t: f64, _y: &[f64]| -> Result<(), ()> {
+                    emitted += 1;
+                    Ok(())
+                };
+                d.push(i as f64, &[(i as f64 * 0.37).sin()], &mut count)
+                    .unwrap();
+                // Outputs k with k M + D <= i are complete; those with k M + latency <= i are out.
+                let complete = if i >= delay {
+                    (i - delay) / factor + 1
+                } else {
+                    0
+                };
+                let due = if i >= latency {
+                    (i - latency) / factor + 1
+                } else {
+                    0
+                };
+                assert!(
+                    emitted <= complete,
+                    "M {factor}, row {i}: {emitted} > {complete}"
+                );
+                assert!(emitted >= due, "M {factor}, row {i}: {emitted} < {due}");
+            }
+        }
     }
 
     #[test]
