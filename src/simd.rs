@@ -1,4 +1,5 @@
-//! Run-time choice of the vector width of the hot loops (track, integrator, mode shapes).
+//! Run-time choice of the vector width of the hot loops (track, integrator, mode shapes), and a
+//! floor that the baseline x86-64 computes without a library call ([`floor`]).
 //!
 //! The binaries and the FMU libraries are built for the baseline x86-64 (SSE2, two `f64` per
 //! instruction) so that they run on any x86-64 processor. The loops that dominate a time step
@@ -33,6 +34,25 @@ pub fn active_level() -> &'static str {
     "baseline"
 }
 
+/// `x.floor()` without the library call: the baseline x86-64 has no rounding instruction
+/// (`roundsd` is SSE4.1), so `f64::floor` compiles to a call into libm, which the table look-ups
+/// of the step (mesh stiffness, rail irregularity) make several times per step. For `|x| <
+/// 2^52` the truncation `t = x as i64 as f64` is exact and `floor x = t - 1` if `t > x`, else `t`,
+/// with the sign of `x` (so `-0.0` stays `-0.0`); larger magnitudes, infinities and NaN are
+/// returned as they are, as `floor` does. Equal to `f64::floor` bit for bit (tested).
+#[inline(always)]
+pub fn floor(x: f64) -> f64 {
+    // 2^52: from here on every f64 is a whole number.
+    const WHOLE_FROM: f64 = 4_503_599_627_370_496.0;
+    if x.abs() < WHOLE_FROM {
+        let t = x as i64 as f64;
+        let below = if t > x { t - 1.0 } else { t };
+        below.copysign(x)
+    } else {
+        x
+    }
+}
+
 /// Test inputs for the kernels' bit-for-bit checks: `n` entries of both signs spread over
 /// `2 half_decades + 1` decades (`seed` picks the sequence), so that a reordered or fused
 /// operation would change some last bit; use a length that is not a multiple of any vector width.
@@ -45,4 +65,40 @@ pub(crate) fn scattered_values(n: usize, seed: u64, half_decades: i32) -> Vec<f6
             x * 10f64.powi((i % period) as i32 - half_decades)
         })
         .collect()
+}
+
+#[cfg(test)]
+mod floor_tests {
+    #[test]
+    fn floor_is_the_library_floor_bit_for_bit() {
+        let mut xs = vec![
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.0,
+            -1.0,
+            1.0 - f64::EPSILON / 2.0,
+            -(1.0 - f64::EPSILON / 2.0),
+            f64::MIN_POSITIVE,
+            -f64::MIN_POSITIVE,
+            4_503_599_627_370_495.5,
+            -4_503_599_627_370_495.5,
+            4_503_599_627_370_496.0,
+            -4_503_599_627_370_497.0,
+            9.3e18,
+            -9.3e18,
+            1e300,
+            f64::MAX,
+            f64::MIN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        xs.extend(super::scattered_values(4001, 3, 20));
+        for x in xs {
+            let (a, b) = (super::floor(x), x.floor());
+            assert_eq!(a.to_bits(), b.to_bits(), "floor({x:e}): {a:e} vs {b:e}");
+        }
+        assert!(super::floor(f64::NAN).is_nan());
+    }
 }

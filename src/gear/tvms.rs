@@ -399,7 +399,7 @@ impl TvmsTable {
     #[inline]
     pub fn stiffness(&self, pinion_angle_rad: f64) -> f64 {
         let x = pinion_angle_rad * self.index_per_rad;
-        let x = x - self.len_f * (x * self.inv_len).floor();
+        let x = x - self.len_f * crate::simd::floor(x * self.inv_len);
         // `as usize` saturates (NaN -> 0); the clamp guards x == len after rounding.
         let i = (x as usize).min(self.last);
         let frac = x - i as f64;

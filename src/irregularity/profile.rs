@@ -123,7 +123,7 @@ impl IrregularityProfile {
             return (0.0, 0.0);
         }
         let u = x_m * self.inv_spacing;
-        let cell = u.floor();
+        let cell = crate::simd::floor(u);
         let t = u - cell;
         // n is a power of two: masking the two's-complement index is the Euclidean modulo.
         let i = (cell as i64 as usize) & (n - 1);
