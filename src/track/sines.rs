@@ -20,15 +20,15 @@ struct Phasors {
 impl Phasors {
     /// Seeds `e^{i (j+1) theta}` by rotation from `e^{i theta}` (a constant error of a few ulp);
     /// the step `e^{i LANES theta}` from `sin_cos` directly, since its error accumulates.
+    #[inline(always)]
     fn new(theta: f64) -> Self {
-        let (s1, c1) = theta.sin_cos();
+        let ([s1, step_s], [c1, step_c]) = crate::simd::sin_cos_pair([theta, LANES as f64 * theta]);
         let mut s = [s1; LANES];
         let mut c = [c1; LANES];
         for j in 1..LANES {
             s[j] = s[j - 1] * c1 + c[j - 1] * s1;
             c[j] = c[j - 1] * c1 - s[j - 1] * s1;
         }
-        let (step_s, step_c) = (LANES as f64 * theta).sin_cos();
         Self {
             s,
             c,
