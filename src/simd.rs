@@ -71,15 +71,17 @@ pub fn floor(x: f64) -> f64 {
 ///   r^10)` on `|r| <= pi / 4`, each with the first-order correction of the tail;
 /// - the quadrant rotates the pair: `(s, c)`, `(c, -s)`, `(-s, -c)`, `(-c, s)`.
 ///
+/// The constants are fdlibm's, written in their shortest round-trip decimal form (the same f64).
 /// Scalar code without fused multiply-adds: the same bits on every x86-64 (tested against the
 /// library's `sin_cos` to 2 ulp over `|x| < 1e5`).
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    if !(x.abs() < SIN_COS_REDUCED_BELOW) {
-        return x.sin_cos();
+    if x.abs() < SIN_COS_REDUCED_BELOW {
+        let (r, tail, quadrant) = reduce_by_half_pi(x);
+        rotate_to_quadrant(kernel_sin(r, tail), kernel_cos(r, tail), quadrant)
+    } else {
+        x.sin_cos() // beyond the reduction's range, infinities and NaN
     }
-    let (r, tail, quadrant) = reduce_by_half_pi(x);
-    rotate_to_quadrant(kernel_sin(r, tail), kernel_cos(r, tail), quadrant)
 }
 
 /// [`sin_cos`] of two arguments at once, bit for bit the same values: the lanes run the same
@@ -87,7 +89,8 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 /// do together; the seeds of the rail mode shapes need `e^{i theta}` and `e^{i 8 theta}`.
 #[inline(always)]
 pub fn sin_cos_pair(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
-    if !(x[0].abs() < SIN_COS_REDUCED_BELOW && x[1].abs() < SIN_COS_REDUCED_BELOW) {
+    let in_range = x[0].abs() < SIN_COS_REDUCED_BELOW && x[1].abs() < SIN_COS_REDUCED_BELOW;
+    if !in_range {
         let (a, b) = (sin_cos(x[0]), sin_cos(x[1]));
         return ([a.0, b.0], [a.1, b.1]);
     }
@@ -108,8 +111,8 @@ const SIN_COS_REDUCED_BELOW: f64 = 1.0e5;
 fn reduce_by_half_pi(x: f64) -> (f64, f64, u64) {
     /// `1.5 2^52`: adding and subtracting it rounds to a whole number, ties to even.
     const TO_INTEGER: f64 = 6_755_399_441_055_744.0;
-    const P1: f64 = 1.570_796_326_734_125_614_17e0;
-    const P2: f64 = 6.077_100_506_506_192_249_32e-11;
+    const P1: f64 = 1.5707963267341256;
+    const P2: f64 = 6.077100506506192e-11;
     let shifted = x * std::f64::consts::FRAC_2_PI + TO_INTEGER;
     let quadrant = shifted.to_bits() & 3;
     let n = shifted - TO_INTEGER;
@@ -137,12 +140,12 @@ fn rotate_to_quadrant(s: f64, c: f64, q: u64) -> (f64, f64) {
 /// `sin(r + t)` for `|r| <= pi / 4`, `|t| <= ulp(r) / 2` (fdlibm `__kernel_sin`'s polynomial).
 #[inline(always)]
 fn kernel_sin(r: f64, t: f64) -> f64 {
-    const S1: f64 = -1.666_666_666_666_663_243_48e-1;
-    const S2: f64 = 8.333_333_333_322_489_461_24e-3;
-    const S3: f64 = -1.984_126_982_985_794_931_34e-4;
-    const S4: f64 = 2.755_731_370_707_006_767_89e-6;
-    const S5: f64 = -2.505_076_025_340_686_341_95e-8;
-    const S6: f64 = 1.589_690_995_211_550_102_21e-10;
+    const S1: f64 = -0.16666666666666632;
+    const S2: f64 = 0.00833333333332249;
+    const S3: f64 = -0.0001984126982985795;
+    const S4: f64 = 2.7557313707070068e-06;
+    const S5: f64 = -2.5050760253406863e-08;
+    const S6: f64 = 1.58969099521155e-10;
     let z = r * r;
     let w = z * z;
     let p = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
@@ -153,12 +156,12 @@ fn kernel_sin(r: f64, t: f64) -> f64 {
 /// `cos(r + t)` for `|r| <= pi / 4`, `|t| <= ulp(r) / 2` (fdlibm `__kernel_cos`'s polynomial).
 #[inline(always)]
 fn kernel_cos(r: f64, t: f64) -> f64 {
-    const C1: f64 = 4.166_666_666_666_660_190_37e-2;
-    const C2: f64 = -1.388_888_888_887_410_957_49e-3;
-    const C3: f64 = 2.480_158_728_947_672_941_78e-5;
-    const C4: f64 = -2.755_731_435_139_066_330_35e-7;
-    const C5: f64 = 2.087_572_321_298_174_827_90e-9;
-    const C6: f64 = -1.135_964_755_778_819_482_65e-11;
+    const C1: f64 = 0.0416666666666666;
+    const C2: f64 = -0.001388888888887411;
+    const C3: f64 = 2.480158728947673e-05;
+    const C4: f64 = -2.7557314351390663e-07;
+    const C5: f64 = 2.087572321298175e-09;
+    const C6: f64 = -1.1359647557788195e-11;
     let z = r * r;
     let w = z * z;
     let p = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
