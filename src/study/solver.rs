@@ -199,8 +199,17 @@ impl Solver {
     ) -> Result<Box<dyn CaseSolver>, StudyError> {
         match self {
             Self::Standalone => Ok(Box::new(StandaloneSolver)),
+            // The repository's package is missing until tools/build-fmus writes it; any other
+            // path is one the user gave (study.system or --system) and simply does not exist.
+            Self::Cosim if !ssp.is_file() && ssp == std::path::Path::new(COSIM_SSP) => {
+                Err(StudyError::SolverUnavailable(format!(
+                    "cosim solver needs {}: run tools/build-fmus first (or use --solver \
+                     standalone)",
+                    ssp.display()
+                )))
+            }
             Self::Cosim if !ssp.is_file() => Err(StudyError::SolverUnavailable(format!(
-                "cosim solver needs {}: run tools/build-fmus first (or use --solver standalone)",
+                "system {}: no such file (give the path of an .ssp system package)",
                 ssp.display()
             ))),
             Self::Cosim => Ok(Box::new(CosimSolver {

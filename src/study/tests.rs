@@ -119,12 +119,20 @@ fn bad_study_settings_name_their_field() {
 
 #[test]
 fn the_cosim_solver_without_its_package_is_refused_clearly() {
+    // A system the user names that is not there: the path, and no build hint (it would not help).
     let missing = std::path::Path::new("/nonexistent/locomotive.ssp");
     let e = Solver::Cosim.runner_at(missing).err().expect("refused");
     assert!(matches!(e, StudyError::SolverUnavailable(_)), "{e:?}");
     assert!(e.is_bad_input());
     assert!(e.to_string().contains("/nonexistent/locomotive.ssp"), "{e}");
-    assert!(e.to_string().contains("tools/build-fmus"), "{e}");
+    assert!(e.to_string().contains("no such file"), "{e}");
+    assert!(!e.to_string().contains("tools/build-fmus"), "{e}");
+    // The repository's package before tools/build-fmus has run (tests run from the repository
+    // root, where it may exist: then the runner is built instead).
+    match Solver::Cosim.runner_at(std::path::Path::new(super::solver::COSIM_SSP)) {
+        Err(e) => assert!(e.to_string().contains("tools/build-fmus"), "{e}"),
+        Ok(_) => assert!(std::path::Path::new(super::solver::COSIM_SSP).is_file()),
+    }
 }
 
 #[test]
