@@ -157,6 +157,47 @@ struct Polynomials {
     nodes: Option<Nodes>,
     computed: Vec<bool>,
     derivatives: Vec<[f64; MAX_NODES]>,
+    /// The differentiation weights of the last nodes; kept across recorded points (a run's
+    /// communication steps repeat the same normalised nodes, so they are computed once).
+    weights: Option<DifferentiationWeights>,
+}
+
+/// `p^(k)(t_end) = sum_j w[k][j] y_j` for the polynomial through `(s_j, y_j)` at the nodes
+/// `s` (scaled by `scale`): `w[k][j] = k! c_k(L_j) / scale^k`, with `c_k(L_j)` the monomial
+/// coefficients of the Lagrange basis polynomial of node `j` (the interpolant is linear in
+/// the values, so one expansion per node serves every column and every step with the same
+/// nodes).
+#[derive(Debug, Clone)]
+struct DifferentiationWeights {
+    count: usize,
+    s: [f64; MAX_NODES],
+    scale: f64,
+    w: [[f64; MAX_NODES]; MAX_NODES],
+}
+
+impl DifferentiationWeights {
+    fn new(nodes: &Nodes) -> Self {
+        let mut w = [[0.0; MAX_NODES]; MAX_NODES];
+        for j in 0..nodes.count {
+            let mut unit = [0.0; MAX_NODES];
+            unit[j] = 1.0;
+            let c = monomial_coefficients(&nodes.s, &unit, nodes.count);
+            for k in 1..nodes.count {
+                w[k][j] = nodes.factorial[k] * c[k] / nodes.scale_power[k];
+            }
+        }
+        Self {
+            count: nodes.count,
+            s: nodes.s,
+            scale: nodes.scale_power[1],
+            w,
+        }
+    }
+
+    /// Whether these are the weights of `nodes` (same count, normalised times and scale).
+    fn fit(&self, nodes: &Nodes) -> bool {
+        self.count == nodes.count && self.s == nodes.s && self.scale == nodes.scale_power[1]
+    }
 }
 
 /// The interpolation nodes of the recorded points and the factors of the derivatives, the same
@@ -238,8 +279,13 @@ impl SubstepHistory {
             cache.derivatives.resize(column + 1, [0.0; MAX_NODES]);
         }
         if !cache.computed[column] {
+            let cache = &mut *cache;
             let nodes = cache.nodes.get_or_insert_with(|| self.nodes(degree));
-            cache.derivatives[column] = self.column_derivatives(nodes, column);
+            if !cache.weights.as_ref().is_some_and(|w| w.fit(nodes)) {
+                cache.weights = Some(DifferentiationWeights::new(nodes));
+            }
+            let weights = cache.weights.as_ref().expect("just set");
+            cache.derivatives[column] = self.column_derivatives(nodes, weights, column);
             cache.computed[column] = true;
         }
         cache.derivatives[column][order]
@@ -275,17 +321,24 @@ impl SubstepHistory {
     }
 
     /// `p^(k)(t_end)` for `k = 1..nodes.count - 1` (entry 0 and those above are 0) of the
-    /// polynomial through the points of `column` at `nodes`.
-    fn column_derivatives(&self, nodes: &Nodes, column: usize) -> [f64; MAX_NODES] {
+    /// polynomial through the points of `column` at `nodes` (`weights`: theirs).
+    fn column_derivatives(
+        &self,
+        nodes: &Nodes,
+        weights: &DifferentiationWeights,
+        column: usize,
+    ) -> [f64; MAX_NODES] {
         let mut y = [0.0; MAX_NODES];
         for (yj, &i) in y.iter_mut().zip(&nodes.index).take(nodes.count) {
             *yj = self.values[i][column];
         }
-        let c = monomial_coefficients(&nodes.s, &y, nodes.count);
-        // p(s) = sum c_k s^k with s = (t - t_end) / scale: p^(k)(t_end) = k! c_k / scale^k.
         let mut out = [0.0; MAX_NODES];
         for k in 1..nodes.count {
-            out[k] = nodes.factorial[k] * c[k] / nodes.scale_power[k];
+            out[k] = weights.w[k][..nodes.count]
+                .iter()
+                .zip(&y)
+                .map(|(w, y)| w * y)
+                .sum();
         }
         out
     }
@@ -427,6 +480,39 @@ mod tests {
         }
         assert_ne!(before, grown.derivative(0, 1, 8));
         assert_eq!(grown, fresh);
+    }
+
+    #[test]
+    fn weights_kept_from_earlier_steps_serve_only_steps_with_the_same_nodes() {
+        // A history reused over steps (its weights cached) must give, at every step, the bits of
+        // a history that recorded only that step, also when the step size changes in between.
+        let f = |t: f64| (40.0 * t).sin() + 0.3 * t * t;
+        let record = |h: &mut SubstepHistory, t0: f64, dt: f64, n: usize| {
+            h.start(t0, &[f(t0)]);
+            for i in 1..=n {
+                let t = t0 + i as f64 * dt;
+                h.push(t, &[f(t)]);
+            }
+        };
+        let mut reused = SubstepHistory::default();
+        let mut t0 = 0.0;
+        for (dt, n) in [(2e-5, 4), (2e-5, 4), (3e-5, 4), (3e-5, 2), (2e-5, 4)] {
+            record(&mut reused, t0, dt, n);
+            let mut fresh = SubstepHistory::default();
+            record(&mut fresh, t0, dt, n);
+            for order in 1..=n {
+                let (a, b) = (
+                    reused.derivative(0, order, 8),
+                    fresh.derivative(0, order, 8),
+                );
+                assert_eq!(a.to_bits(), b.to_bits(), "dt {dt} n {n} order {order}");
+            }
+            // And the first derivative is the function's to the interpolation error.
+            let t1 = t0 + n as f64 * dt;
+            let exact = 40.0 * (40.0 * t1).cos() + 0.6 * t1;
+            assert!((reused.derivative(0, 1, 8) - exact).abs() < 1e-3 * exact.abs());
+            t0 = t1;
+        }
     }
 
     #[test]
