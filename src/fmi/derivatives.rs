@@ -140,38 +140,34 @@ pub struct SubstepHistory {
     /// `values[i]`: the outputs at `times[i]`.
     values: Vec<Vec<f64>>,
     /// The derivatives of every order of the interpolating polynomial of the recorded points, per
-    /// output column, computed at the first derivative asked of the column (a master asks every
-    /// order of every output once a step, so one pass per column serves them all); forgotten
+    /// output column, computed for every column at the first derivative asked (a master asks
+    /// every order of every output once a step, so one pass serves them all); forgotten
     /// whenever a point is recorded. Not part of the state: a restored copy computes them again,
     /// to the same bits.
     #[serde(skip)]
     polynomials: RefCell<Polynomials>,
 }
 
-/// [`SubstepHistory`]'s cache: for `max_degree`, the interpolation nodes (shared by every
-/// column) and, per column, whether it is computed and the derivatives `p^(k)(t_end)`,
-/// `k = 0..MAX_NODES` (entry 0 unused).
+/// [`SubstepHistory`]'s cache: for `max_degree`, whether it is computed and, per column, the
+/// derivatives `p^(k)(t_end)`, `k = 0..MAX_NODES` (entry 0 unused).
 #[derive(Debug, Clone, Default)]
 struct Polynomials {
     max_degree: usize,
-    nodes: Option<Nodes>,
-    computed: Vec<bool>,
+    computed: bool,
     derivatives: Vec<[f64; MAX_NODES]>,
     /// The differentiation weights of the last nodes; kept across recorded points (a run's
     /// communication steps repeat the same normalised nodes, so they are computed once).
     weights: Option<DifferentiationWeights>,
 }
 
-/// `p^(k)(t_end) = sum_j w[k][j] y_j` for the polynomial through `(s_j, y_j)` at the nodes
-/// `s` (scaled by `scale`): `w[k][j] = k! c_k(L_j) / scale^k`, with `c_k(L_j)` the monomial
-/// coefficients of the Lagrange basis polynomial of node `j` (the interpolant is linear in
-/// the values, so one expansion per node serves every column and every step with the same
-/// nodes).
+/// `p^(k)(t_end) = sum_j w[k][j] y_j / scale^k` for the polynomial through `(s_j, y_j)` at the
+/// normalised nodes `s`: `w[k][j] = k! c_k(L_j)`, with `c_k(L_j)` the monomial coefficients of
+/// the Lagrange basis polynomial of node `j` (the interpolant is linear in the values, so one
+/// expansion per node serves every column, and every step with the same normalised nodes).
 #[derive(Debug, Clone)]
 struct DifferentiationWeights {
     count: usize,
     s: [f64; MAX_NODES],
-    scale: f64,
     w: [[f64; MAX_NODES]; MAX_NODES],
 }
 
@@ -183,20 +179,19 @@ impl DifferentiationWeights {
             unit[j] = 1.0;
             let c = monomial_coefficients(&nodes.s, &unit, nodes.count);
             for k in 1..nodes.count {
-                w[k][j] = nodes.factorial[k] * c[k] / nodes.scale_power[k];
+                w[k][j] = nodes.factorial[k] * c[k];
             }
         }
         Self {
             count: nodes.count,
             s: nodes.s,
-            scale: nodes.scale_power[1],
             w,
         }
     }
 
-    /// Whether these are the weights of `nodes` (same count, normalised times and scale).
+    /// Whether these are the weights of `nodes` (same count and normalised times).
     fn fit(&self, nodes: &Nodes) -> bool {
-        self.count == nodes.count && self.s == nodes.s && self.scale == nodes.scale_power[1]
+        self.count == nodes.count && self.s == nodes.s
     }
 }
 
@@ -228,8 +223,7 @@ impl SubstepHistory {
 
     fn push_into_cleared(&mut self, t: f64, outputs: &[f64]) {
         let cache = self.polynomials.get_mut();
-        cache.computed.fill(false);
-        cache.nodes = None;
+        cache.computed = false;
         let i = self.times.len();
         self.times.push(t);
         if self.values.len() <= i {
@@ -269,26 +263,18 @@ impl SubstepHistory {
             return 0.0;
         }
         let mut cache = self.polynomials.borrow_mut();
-        if cache.max_degree != max_degree {
+        if cache.max_degree != max_degree || !cache.computed {
             cache.max_degree = max_degree;
-            cache.computed.fill(false);
-            cache.nodes = None;
-        }
-        if cache.computed.len() <= column {
-            cache.computed.resize(column + 1, false);
-            cache.derivatives.resize(column + 1, [0.0; MAX_NODES]);
-        }
-        if !cache.computed[column] {
+            let nodes = self.nodes(degree);
             let cache = &mut *cache;
-            let nodes = cache.nodes.get_or_insert_with(|| self.nodes(degree));
-            if !cache.weights.as_ref().is_some_and(|w| w.fit(nodes)) {
-                cache.weights = Some(DifferentiationWeights::new(nodes));
+            if !cache.weights.as_ref().is_some_and(|w| w.fit(&nodes)) {
+                cache.weights = Some(DifferentiationWeights::new(&nodes));
             }
             let weights = cache.weights.as_ref().expect("just set");
-            cache.derivatives[column] = self.column_derivatives(nodes, weights, column);
-            cache.computed[column] = true;
+            self.all_derivatives(&nodes, weights, &mut cache.derivatives);
+            cache.computed = true;
         }
-        cache.derivatives[column][order]
+        cache.derivatives.get(column).map_or(0.0, |d| d[order])
     }
 
     /// The nodes of the polynomial of `degree` (>= 1) through the recorded points.
@@ -297,6 +283,14 @@ impl SubstepHistory {
         let t_end = self.times[last];
         let scale = (t_end - self.times[0]).abs().max(f64::MIN_POSITIVE);
         let count = (degree + 1).min(MAX_NODES);
+        // Sub-steps of one size (the models' case) are at `i / last - 1` of the span exactly:
+        // their recorded times carry the rounding of the absolute time (1e-16 s at t ~ 1 s, 5e-12
+        // of a 2e-5 s sub-step), the integration does not, and exact nodes repeat from step to
+        // step, so their differentiation weights are computed once.
+        let uniform = self.times.iter().enumerate().all(|(i, &t)| {
+            let ideal = self.times[0] + (t_end - self.times[0]) * i as f64 / last as f64;
+            (t - ideal).abs() <= 1e-9 * scale
+        });
         let mut nodes = Nodes {
             count,
             index: [0; MAX_NODES],
@@ -311,36 +305,43 @@ impl SubstepHistory {
                 (j * last + (count - 1) / 2) / (count - 1)
             };
             nodes.index[j] = i;
-            nodes.s[j] = (self.times[i] - t_end) / scale;
+            nodes.s[j] = if uniform {
+                (i as f64 - last as f64) / last as f64
+            } else {
+                (self.times[i] - t_end) / scale
+            };
         }
         for k in 1..count {
             nodes.factorial[k] = nodes.factorial[k - 1] * k as f64;
-            nodes.scale_power[k] = scale.powi(k as i32);
+            nodes.scale_power[k] = nodes.scale_power[k - 1] * scale;
         }
         nodes
     }
 
-    /// `p^(k)(t_end)` for `k = 1..nodes.count - 1` (entry 0 and those above are 0) of the
-    /// polynomial through the points of `column` at `nodes` (`weights`: theirs).
-    fn column_derivatives(
+    /// `out[column][k] = p^(k)(t_end)` for `k = 1..nodes.count - 1` (entry 0 and those above
+    /// are 0) of the polynomial through the points of every column at `nodes` (`weights`:
+    /// theirs): `sum_j w[k][j] y_j` summed over `j` in order, a node's row at a time.
+    fn all_derivatives(
         &self,
         nodes: &Nodes,
         weights: &DifferentiationWeights,
-        column: usize,
-    ) -> [f64; MAX_NODES] {
-        let mut y = [0.0; MAX_NODES];
-        for (yj, &i) in y.iter_mut().zip(&nodes.index).take(nodes.count) {
-            *yj = self.values[i][column];
+        out: &mut Vec<[f64; MAX_NODES]>,
+    ) {
+        let columns = self.values.first().map_or(0, Vec::len);
+        out.clear();
+        out.resize(columns, [0.0; MAX_NODES]);
+        for (j, &i) in nodes.index.iter().enumerate().take(nodes.count) {
+            for (d, &y) in out.iter_mut().zip(&self.values[i]) {
+                for k in 1..nodes.count {
+                    d[k] += weights.w[k][j] * y;
+                }
+            }
         }
-        let mut out = [0.0; MAX_NODES];
-        for k in 1..nodes.count {
-            out[k] = weights.w[k][..nodes.count]
-                .iter()
-                .zip(&y)
-                .map(|(w, y)| w * y)
-                .sum();
+        for d in out.iter_mut() {
+            for k in 1..nodes.count {
+                d[k] /= nodes.scale_power[k];
+            }
         }
-        out
     }
 }
 
@@ -512,6 +513,29 @@ mod tests {
             let exact = 40.0 * (40.0 * t1).cos() + 0.6 * t1;
             assert!((reused.derivative(0, 1, 8) - exact).abs() < 1e-3 * exact.abs());
             t0 = t1;
+        }
+    }
+
+    #[test]
+    fn uneven_substeps_interpolate_at_their_own_times() {
+        // A cubic at uneven times (no model records these, a restored or hand-built history
+        // might): the derivatives at the end are the cubic's, from nodes at the actual times.
+        let p = |t: f64| 1.0 + 2.0 * t - 30.0 * t * t + 500.0 * t * t * t;
+        let ts = [0.0, 0.01, 0.03, 0.06];
+        let mut h = SubstepHistory::default();
+        h.start(ts[0], &[p(ts[0])]);
+        for &t in &ts[1..] {
+            h.push(t, &[p(t)]);
+        }
+        let t = 0.06;
+        let want = [2.0 - 60.0 * t + 1500.0 * t * t, -60.0 + 3000.0 * t, 3000.0];
+        for (k, w) in want.iter().enumerate() {
+            let got = h.derivative(0, k + 1, 8);
+            assert!(
+                (got - w).abs() < 1e-9 * w.abs(),
+                "order {}: {got} vs {w}",
+                k + 1
+            );
         }
     }
 
