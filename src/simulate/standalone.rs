@@ -400,7 +400,7 @@ fn moving_mass_kg(s: &Scenario) -> f64 {
 /// ```
 pub fn run_scenario(s: &Scenario, progress: &mut dyn FnMut(f64)) -> Result<RunResult, SimError> {
     let (mut loco, start_position) = build_validated(&s.validate()?)?;
-    run_locomotive(s, &mut loco, start_position, progress, |_, _| false)
+    run_locomotive(s, &mut loco, start_position, progress, |_, _| None)
 }
 
 /// Runs a scenario, handing every output row to `sink` as it is produced (e.g. a
@@ -412,18 +412,18 @@ pub fn run_scenario_into(
     sink: &mut dyn ChannelSink,
 ) -> Result<RunSummary, SimError> {
     let (mut loco, start_position) = build_locomotive(s)?;
-    run_locomotive_into(s, &mut loco, start_position, progress, |_, _| false, sink)
+    run_locomotive_into(s, &mut loco, start_position, progress, |_, _| None, sink)
 }
 
-/// The time loop over a built model, recording in memory. `perturb(t, u)` may change the
-/// displacements after every step and return `true` if it did (tests use it to force a failure);
-/// pass `|_, _| false` otherwise.
+/// The time loop over a built model, recording in memory. `perturb(t, u)` sees the
+/// displacements after every step and may return new ones to go on from (tests use it to force
+/// a failure); pass `|_, _| None` otherwise (the displacements are then not copied).
 pub(crate) fn run_locomotive<T: TrackModel, K: MeshStiffness>(
     s: &Scenario,
     loco: &mut MonolithicLocomotive<T, K>,
     start_position_m: f64,
     progress: &mut dyn FnMut(f64),
-    perturb: impl FnMut(f64, &mut [f64]) -> bool,
+    perturb: impl FnMut(f64, &[f64]) -> Option<Vec<f64>>,
 ) -> Result<RunResult, SimError> {
     let steps = (s.duration_s / s.step_s).round() as u64;
     let every =
@@ -527,7 +527,7 @@ pub fn run_locomotive_into<T: TrackModel, K: MeshStiffness>(
     loco: &mut MonolithicLocomotive<T, K>,
     start_position_m: f64,
     progress: &mut dyn FnMut(f64),
-    mut perturb: impl FnMut(f64, &mut [f64]) -> bool,
+    mut perturb: impl FnMut(f64, &[f64]) -> Option<Vec<f64>>,
     sink: &mut dyn ChannelSink,
 ) -> Result<RunSummary, SimError> {
     let speed = s.speed_m_s();
@@ -568,7 +568,6 @@ pub fn run_locomotive_into<T: TrackModel, K: MeshStiffness>(
     record(0.0, loco, &z)?;
     let report_every = (steps / 200).max(1);
     let wall = Instant::now();
-    let mut scratch = Vec::new();
     let profiled = s.speed_profile.kind != crate::vehicle::SpeedProfileKind::Constant;
     let moving_mass_kg = moving_mass_kg(s);
     for step in 1..=steps {
@@ -591,11 +590,9 @@ pub fn run_locomotive_into<T: TrackModel, K: MeshStiffness>(
         loco.motor_torque_nm = [command; AXLES];
         z.step(loco).map_err(step_error)?;
         loco.advance_track_window(&mut z).map_err(step_error)?;
-        scratch.clear();
-        scratch.extend_from_slice(z.u());
-        if perturb(t, &mut scratch) {
+        if let Some(u) = perturb(t, z.u()) {
             let v = z.v().to_vec();
-            z.restart(loco, t, &scratch, &v).map_err(step_error)?;
+            z.restart(loco, t, &u, &v).map_err(step_error)?;
         }
         record(t, loco, &z)?;
         if step % report_every == 0 {

@@ -61,7 +61,7 @@ fn check_rest_loads<T: TrackModel, K: MeshStiffness>(
         sample_rate_hz: 1000.0,
         ..s.clone()
     };
-    let r = run_locomotive(&at_rest, loco, start, &mut |_| {}, |_, _| false).unwrap();
+    let r = run_locomotive(&at_rest, loco, start, &mut |_| {}, |_, _| None).unwrap();
     let total: f64 = r.summary.static_axle_loads_n.iter().sum();
     // Two wheels per wheelset: the wheel load Q is half the axle load.
     for (q, p) in r
@@ -145,7 +145,7 @@ fn gear_run_signal(crack_depth_mm: f64, irregularity: IrregularityParams) -> Vec
     };
     s.crack.depth_mm = crack_depth_mm;
     let (mut loco, start) = build_locomotive(&s).unwrap();
-    let r = run_locomotive(&s, &mut loco, start, &mut |_| {}, |_, _| false).unwrap();
+    let r = run_locomotive(&s, &mut loco, start, &mut |_| {}, |_, _| None).unwrap();
     let acc = r.channels.get("motor[1].acc_z").unwrap();
     acc[1000..].to_vec()
 }
@@ -306,11 +306,11 @@ fn a_non_finite_state_reports_time_and_dof() {
     let t_bad = 0.005;
     let target = dofs::motor(2) + Z;
     let err = run_locomotive(&s, &mut loco, start, &mut |_| {}, |t, u| {
-        if (t - t_bad).abs() < 0.5 * s.step_s {
+        ((t - t_bad).abs() < 0.5 * s.step_s).then(|| {
+            let mut u = u.to_vec();
             u[target] = f64::NAN;
-            return true;
-        }
-        false
+            u
+        })
     })
     .unwrap_err();
     match err {

@@ -28,7 +28,7 @@ const CHANNELS: [&str; 4] = [
 /// The four channels over the last 2 s (after the first second).
 fn run(s: &Scenario) -> (usize, Vec<Vec<f64>>) {
     let (mut loco, start) = build_locomotive(s).unwrap();
-    let r = run_locomotive(s, &mut loco, start, &mut |_| {}, |_, _| false).unwrap();
+    let r = run_locomotive(s, &mut loco, start, &mut |_| {}, |_, _| None).unwrap();
     let skip = r.channels.time_s.iter().take_while(|&&t| t < 1.0).count();
     let signals = CHANNELS
         .iter()

@@ -62,7 +62,7 @@ fn timed_run(s: &Scenario) -> anyhow::Result<(locogear::simulate::RunSummary, Cp
                 marks.push((f, cpu));
             }
         },
-        |_, _| false,
+        |_, _| None,
         &mut DiscardChannels,
     )?;
     let end = thread_cpu_s();
@@ -206,7 +206,7 @@ pub fn run(repeats: usize, durations: &[f64]) -> anyhow::Result<()> {
             &mut loco,
             start,
             &mut |_| {},
-            |_, _| false,
+            |_, _| None,
             &mut DiscardChannels,
         )?;
         let t = loco.core.timers().copied().unwrap_or_default();
