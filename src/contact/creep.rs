@@ -28,7 +28,9 @@ pub fn longitudinal_creepage(
     reference_speed_m_s: f64,
 ) -> f64 {
     let slip = v_x_m_s - omega_rad_s * rolling_radius_m;
-    slip / v_x_m_s.hypot(reference_speed_m_s)
+    // A plain square root, not `hypot`: speeds are far from overflow, and `hypot` is a library
+    // call of ~50 instructions on every wheelset's contact at every evaluation.
+    slip / (v_x_m_s * v_x_m_s + reference_speed_m_s * reference_speed_m_s).sqrt()
 }
 
 /// Shen-Hedrick-Elkins saturation of the linear creep force `linear_force_n` (N) with the adhesion

@@ -189,7 +189,7 @@ impl ContactModel {
     /// Everything one wheelset needs at one step, from its contact compression `dz_m` (m,
     /// positive = compressed), forward speed `v_x_m_s` (m/s) and spin `omega_rad_s` (rad/s).
     ///
-    /// Cost: one `sqrt` (Hertz), one `hypot` (creepage), a few multiplications (uses
+    /// Cost: two `sqrt` (Hertz, creepage), a few multiplications (uses
     /// `P^(2/3) = dz/G`, so no `cbrt`).
     #[inline]
     pub fn wheelset_forces(&self, dz_m: f64, v_x_m_s: f64, omega_rad_s: f64) -> WheelRailForces {

@@ -435,7 +435,9 @@ pub(crate) fn run_locomotive<T: TrackModel, K: MeshStiffness>(
 
 /// Running maxima, sums and sums of squares of the main channels ([`main_channel_stats`]):
 /// the same numbers, summed in the same order, without keeping the samples (shared with the
-/// co-simulation's output, [`crate::cosim::run_cosim_into`]).
+/// co-simulation's output, [`crate::cosim::run_cosim_into`]). Every channel of a row is
+/// accumulated (one contiguous pass that vectorises, instead of a gather of the main ones);
+/// [`RunningStats::stats`] picks the main channels.
 pub(crate) struct RunningStats {
     /// `(channel index, name, unit)` of the main channels.
     main: Vec<(usize, String, &'static str)>,
@@ -448,29 +450,35 @@ pub(crate) struct RunningStats {
 impl RunningStats {
     /// No rows yet.
     pub(crate) fn new() -> Self {
-        let main: Vec<_> = super::channels::channel_specs()
+        let specs = super::channels::channel_specs();
+        let width = specs.len();
+        let main: Vec<_> = specs
             .into_iter()
             .enumerate()
             .filter(|(_, (name, _))| is_main_channel(name))
             .map(|(i, (name, unit))| (i, name, unit))
             .collect();
-        let n = main.len();
         Self {
             main,
-            max_abs: vec![0.0; n],
-            sum: vec![0.0; n],
-            sum_sq: vec![0.0; n],
+            max_abs: vec![0.0; width],
+            sum: vec![0.0; width],
+            sum_sq: vec![0.0; width],
             count: 0,
         }
     }
 
     /// Adds one row in [`super::channels::channel_specs`] order.
     pub(crate) fn add(&mut self, row: &[f64]) {
-        for (j, (i, _, _)) in self.main.iter().enumerate() {
-            let x = row[*i];
-            self.max_abs[j] = self.max_abs[j].max(x.abs());
-            self.sum[j] += x;
-            self.sum_sq[j] += x * x;
+        let n = self.sum.len().min(row.len());
+        let (max_abs, sum, sum_sq) = (
+            &mut self.max_abs[..n],
+            &mut self.sum[..n],
+            &mut self.sum_sq[..n],
+        );
+        for (((m, s), q), &x) in max_abs.iter_mut().zip(sum).zip(sum_sq).zip(&row[..n]) {
+            *m = m.max(x.abs());
+            *s += x;
+            *q += x * x;
         }
         self.count += 1;
     }
@@ -480,13 +488,12 @@ impl RunningStats {
         let len = self.count.max(1) as f64;
         self.main
             .into_iter()
-            .enumerate()
-            .map(|(j, (_, name, unit))| ChannelStats {
+            .map(|(i, name, unit)| ChannelStats {
                 name,
                 unit,
-                max_abs: self.max_abs[j],
-                rms: (self.sum_sq[j] / len).sqrt(),
-                mean: self.sum[j] / len,
+                max_abs: self.max_abs[i],
+                rms: (self.sum_sq[i] / len).sqrt(),
+                mean: self.sum[i] / len,
             })
             .collect()
     }
