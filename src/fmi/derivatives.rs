@@ -332,14 +332,19 @@ impl SubstepHistory {
         out.resize(columns, [0.0; MAX_NODES]);
         for (j, &i) in nodes.index.iter().enumerate().take(nodes.count) {
             for (d, &y) in out.iter_mut().zip(&self.values[i]) {
-                for k in 1..nodes.count {
-                    d[k] += weights.w[k][j] * y;
+                for (dk, w) in d.iter_mut().zip(&weights.w).take(nodes.count).skip(1) {
+                    *dk += w[j] * y;
                 }
             }
         }
         for d in out.iter_mut() {
-            for k in 1..nodes.count {
-                d[k] /= nodes.scale_power[k];
+            for (dk, p) in d
+                .iter_mut()
+                .zip(&nodes.scale_power)
+                .take(nodes.count)
+                .skip(1)
+            {
+                *dk /= p;
             }
         }
     }
