@@ -140,59 +140,23 @@ pub struct SubstepHistory {
     /// `values[i]`: the outputs at `times[i]`.
     values: Vec<Vec<f64>>,
     /// The derivatives of every order of the interpolating polynomial of the recorded points, per
-    /// output column, computed for every column at the first derivative asked (a master asks
-    /// every order of every output once a step, so one pass serves them all); forgotten
+    /// output column, computed at the first derivative asked of the column (a master asks every
+    /// order of every output once a step, so one pass per column serves them all); forgotten
     /// whenever a point is recorded. Not part of the state: a restored copy computes them again,
     /// to the same bits.
     #[serde(skip)]
     polynomials: RefCell<Polynomials>,
 }
 
-/// [`SubstepHistory`]'s cache: for `max_degree`, whether it is computed and, per column, the
-/// derivatives `p^(k)(t_end)`, `k = 0..MAX_NODES` (entry 0 unused).
+/// [`SubstepHistory`]'s cache: for `max_degree`, the interpolation nodes (shared by every
+/// column) and, per column, whether it is computed and the derivatives `p^(k)(t_end)`,
+/// `k = 0..MAX_NODES` (entry 0 unused).
 #[derive(Debug, Clone, Default)]
 struct Polynomials {
     max_degree: usize,
-    computed: bool,
+    nodes: Option<Nodes>,
+    computed: Vec<bool>,
     derivatives: Vec<[f64; MAX_NODES]>,
-    /// The differentiation weights of the last nodes; kept across recorded points (a run's
-    /// communication steps repeat the same normalised nodes, so they are computed once).
-    weights: Option<DifferentiationWeights>,
-}
-
-/// `p^(k)(t_end) = sum_j w[k][j] y_j / scale^k` for the polynomial through `(s_j, y_j)` at the
-/// normalised nodes `s`: `w[k][j] = k! c_k(L_j)`, with `c_k(L_j)` the monomial coefficients of
-/// the Lagrange basis polynomial of node `j` (the interpolant is linear in the values, so one
-/// expansion per node serves every column, and every step with the same normalised nodes).
-#[derive(Debug, Clone)]
-struct DifferentiationWeights {
-    count: usize,
-    s: [f64; MAX_NODES],
-    w: [[f64; MAX_NODES]; MAX_NODES],
-}
-
-impl DifferentiationWeights {
-    fn new(nodes: &Nodes) -> Self {
-        let mut w = [[0.0; MAX_NODES]; MAX_NODES];
-        for j in 0..nodes.count {
-            let mut unit = [0.0; MAX_NODES];
-            unit[j] = 1.0;
-            let c = monomial_coefficients(&nodes.s, &unit, nodes.count);
-            for k in 1..nodes.count {
-                w[k][j] = nodes.factorial[k] * c[k];
-            }
-        }
-        Self {
-            count: nodes.count,
-            s: nodes.s,
-            w,
-        }
-    }
-
-    /// Whether these are the weights of `nodes` (same count and normalised times).
-    fn fit(&self, nodes: &Nodes) -> bool {
-        self.count == nodes.count && self.s == nodes.s
-    }
 }
 
 /// The interpolation nodes of the recorded points and the factors of the derivatives, the same
@@ -223,7 +187,8 @@ impl SubstepHistory {
 
     fn push_into_cleared(&mut self, t: f64, outputs: &[f64]) {
         let cache = self.polynomials.get_mut();
-        cache.computed = false;
+        cache.computed.fill(false);
+        cache.nodes = None;
         let i = self.times.len();
         self.times.push(t);
         if self.values.len() <= i {
@@ -263,18 +228,21 @@ impl SubstepHistory {
             return 0.0;
         }
         let mut cache = self.polynomials.borrow_mut();
-        if cache.max_degree != max_degree || !cache.computed {
+        if cache.max_degree != max_degree {
             cache.max_degree = max_degree;
-            let nodes = self.nodes(degree);
-            let cache = &mut *cache;
-            if !cache.weights.as_ref().is_some_and(|w| w.fit(&nodes)) {
-                cache.weights = Some(DifferentiationWeights::new(&nodes));
-            }
-            let weights = cache.weights.as_ref().expect("just set");
-            self.all_derivatives(&nodes, weights, &mut cache.derivatives);
-            cache.computed = true;
+            cache.computed.fill(false);
+            cache.nodes = None;
         }
-        cache.derivatives.get(column).map_or(0.0, |d| d[order])
+        if cache.computed.len() <= column {
+            cache.computed.resize(column + 1, false);
+            cache.derivatives.resize(column + 1, [0.0; MAX_NODES]);
+        }
+        if !cache.computed[column] {
+            let nodes = cache.nodes.get_or_insert_with(|| self.nodes(degree));
+            cache.derivatives[column] = self.column_derivatives(nodes, column);
+            cache.computed[column] = true;
+        }
+        cache.derivatives[column][order]
     }
 
     /// The nodes of the polynomial of `degree` (>= 1) through the recorded points.
@@ -283,14 +251,6 @@ impl SubstepHistory {
         let t_end = self.times[last];
         let scale = (t_end - self.times[0]).abs().max(f64::MIN_POSITIVE);
         let count = (degree + 1).min(MAX_NODES);
-        // Sub-steps of one size (the models' case) are at `i / last - 1` of the span exactly:
-        // their recorded times carry the rounding of the absolute time (1e-16 s at t ~ 1 s, 5e-12
-        // of a 2e-5 s sub-step), the integration does not, and exact nodes repeat from step to
-        // step, so their differentiation weights are computed once.
-        let uniform = self.times.iter().enumerate().all(|(i, &t)| {
-            let ideal = self.times[0] + (t_end - self.times[0]) * i as f64 / last as f64;
-            (t - ideal).abs() <= 1e-9 * scale
-        });
         let mut nodes = Nodes {
             count,
             index: [0; MAX_NODES],
@@ -305,48 +265,29 @@ impl SubstepHistory {
                 (j * last + (count - 1) / 2) / (count - 1)
             };
             nodes.index[j] = i;
-            nodes.s[j] = if uniform {
-                (i as f64 - last as f64) / last as f64
-            } else {
-                (self.times[i] - t_end) / scale
-            };
+            nodes.s[j] = (self.times[i] - t_end) / scale;
         }
         for k in 1..count {
             nodes.factorial[k] = nodes.factorial[k - 1] * k as f64;
-            nodes.scale_power[k] = nodes.scale_power[k - 1] * scale;
+            nodes.scale_power[k] = scale.powi(k as i32);
         }
         nodes
     }
 
-    /// `out[column][k] = p^(k)(t_end)` for `k = 1..nodes.count - 1` (entry 0 and those above
-    /// are 0) of the polynomial through the points of every column at `nodes` (`weights`:
-    /// theirs): `sum_j w[k][j] y_j` summed over `j` in order, a node's row at a time.
-    fn all_derivatives(
-        &self,
-        nodes: &Nodes,
-        weights: &DifferentiationWeights,
-        out: &mut Vec<[f64; MAX_NODES]>,
-    ) {
-        let columns = self.values.first().map_or(0, Vec::len);
-        out.clear();
-        out.resize(columns, [0.0; MAX_NODES]);
-        for (j, &i) in nodes.index.iter().enumerate().take(nodes.count) {
-            for (d, &y) in out.iter_mut().zip(&self.values[i]) {
-                for (dk, w) in d.iter_mut().zip(&weights.w).take(nodes.count).skip(1) {
-                    *dk += w[j] * y;
-                }
-            }
+    /// `p^(k)(t_end)` for `k = 1..nodes.count - 1` (entry 0 and those above are 0) of the
+    /// polynomial through the points of `column` at `nodes`.
+    fn column_derivatives(&self, nodes: &Nodes, column: usize) -> [f64; MAX_NODES] {
+        let mut y = [0.0; MAX_NODES];
+        for (yj, &i) in y.iter_mut().zip(&nodes.index).take(nodes.count) {
+            *yj = self.values[i][column];
         }
-        for d in out.iter_mut() {
-            for (dk, p) in d
-                .iter_mut()
-                .zip(&nodes.scale_power)
-                .take(nodes.count)
-                .skip(1)
-            {
-                *dk /= p;
-            }
+        let c = monomial_coefficients(&nodes.s, &y, nodes.count);
+        // p(s) = sum c_k s^k with s = (t - t_end) / scale: p^(k)(t_end) = k! c_k / scale^k.
+        let mut out = [0.0; MAX_NODES];
+        for k in 1..nodes.count {
+            out[k] = nodes.factorial[k] * c[k] / nodes.scale_power[k];
         }
+        out
     }
 }
 
@@ -486,39 +427,6 @@ mod tests {
         }
         assert_ne!(before, grown.derivative(0, 1, 8));
         assert_eq!(grown, fresh);
-    }
-
-    #[test]
-    fn weights_kept_from_earlier_steps_serve_only_steps_with_the_same_nodes() {
-        // A history reused over steps (its weights cached) must give, at every step, the bits of
-        // a history that recorded only that step, also when the step size changes in between.
-        let f = |t: f64| (40.0 * t).sin() + 0.3 * t * t;
-        let record = |h: &mut SubstepHistory, t0: f64, dt: f64, n: usize| {
-            h.start(t0, &[f(t0)]);
-            for i in 1..=n {
-                let t = t0 + i as f64 * dt;
-                h.push(t, &[f(t)]);
-            }
-        };
-        let mut reused = SubstepHistory::default();
-        let mut t0 = 0.0;
-        for (dt, n) in [(2e-5, 4), (2e-5, 4), (3e-5, 4), (3e-5, 2), (2e-5, 4)] {
-            record(&mut reused, t0, dt, n);
-            let mut fresh = SubstepHistory::default();
-            record(&mut fresh, t0, dt, n);
-            for order in 1..=n {
-                let (a, b) = (
-                    reused.derivative(0, order, 8),
-                    fresh.derivative(0, order, 8),
-                );
-                assert_eq!(a.to_bits(), b.to_bits(), "dt {dt} n {n} order {order}");
-            }
-            // And the first derivative is the function's to the interpolation error.
-            let t1 = t0 + n as f64 * dt;
-            let exact = 40.0 * (40.0 * t1).cos() + 0.6 * t1;
-            assert!((reused.derivative(0, 1, 8) - exact).abs() < 1e-3 * exact.abs());
-            t0 = t1;
-        }
     }
 
     #[test]
