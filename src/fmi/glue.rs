@@ -1109,6 +1109,9 @@ pub unsafe fn fmi2DoStep<M: FmuModel>(
         match inst.model.do_step(from, target - from, &mut sink) {
             Ok(()) => {
                 inst.time = target;
+                if inst.model.real_outputs_finite() == Some(true) {
+                    return Ok(fmi2OK);
+                }
                 match non_finite_output(&inst.vars, &inst.real_outputs, |vr| {
                     inst.model.get_real(vr).ok()
                 }) {

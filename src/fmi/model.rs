@@ -187,6 +187,16 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
         Ok(())
     }
 
+    /// Whether every Real output is finite, if the model can tell more cheaply than the layer,
+    /// which otherwise reads each output through [`FmuModel::get_real`] after every
+    /// `fmi2DoStep` (for a model with many outputs, a dispatch per output and step). The
+    /// layer trusts `Some(true)` and then reads nothing; on `Some(false)` or `None` (the
+    /// default) it reads every output and names the first non-finite one. So an override must
+    /// check exactly the values its outputs are (or values they are finite whenever these are).
+    fn real_outputs_finite(&self) -> Option<bool> {
+        None
+    }
+
     /// fmi2SetRealInputDerivatives for one Real input `vr` (checked to be one): its derivative
     /// of `order` (>= 1) at the current communication point, for the next step (see
     /// [`crate::fmi::derivatives::InputDerivatives`]). Only called when

@@ -140,6 +140,11 @@ impl<T: TrackModel> VehicleTrackCore<T> {
     pub(crate) fn last_contact(&self) -> &ContactSnapshot {
         &self.last
     }
+    /// The contacts at the last evaluation, writable (for tests that corrupt them).
+    #[cfg(test)]
+    pub(crate) fn last_contact_mut(&mut self) -> &mut ContactSnapshot {
+        &mut self.last
+    }
     /// Track position of wheelset `k` at zero displacement (m).
     pub(crate) fn wheel_origin_m(&self) -> &[f64; AXLES] {
         &self.wheel_origin_m

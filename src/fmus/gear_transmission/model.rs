@@ -280,6 +280,11 @@ impl FmuModel for GearTransmission {
         self.set_input_rate(vr, order, value)
     }
 
+    fn real_outputs_finite(&self) -> Option<bool> {
+        // The Real outputs are exactly the ten values of `compute_outputs`.
+        Some((VR_GEAR_FORCE_X..=VR_PINION_SPEED).all(|vr| self.output(vr).is_finite()))
+    }
+
     fn get_real_output_derivative(&self, vr: u32, order: u32) -> Result<f64, ModelError> {
         self.output_derivative(vr, order)
     }
@@ -493,6 +498,21 @@ mod tests {
         m.set_integer(VR_POINTS_PER_MESH, 64).unwrap();
         m.set_integer(VR_SLICES, 4).unwrap();
         m
+    }
+
+    #[test]
+    fn the_fast_finite_check_is_the_outputs_own() {
+        let mut m = small();
+        m.exit_initialization_mode(&mut NullLog).unwrap();
+        m.do_step(0.0, 1e-4, &mut NullLog).unwrap();
+        assert_eq!(m.real_outputs_finite(), Some(true));
+        // A non-finite input (the layer refuses them; here set behind its back) reaches the mesh
+        // force through the geometry: the check must see what the outputs show.
+        m.set_real(VR_PINION_CENTER_Z, f64::NAN).unwrap();
+        let outputs = (VR_GEAR_FORCE_X..=VR_PINION_SPEED).map(|vr| m.get_real(vr).unwrap());
+        let scanned = outputs.clone().all(f64::is_finite);
+        assert!(!scanned, "a NaN centre must show in some output");
+        assert_eq!(m.real_outputs_finite(), Some(scanned));
     }
 
     #[test]

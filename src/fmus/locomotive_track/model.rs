@@ -497,6 +497,30 @@ impl Run {
         })
     }
 
+    /// Whether every output [`Run::output`] gives is finite, checked on the values the outputs
+    /// are made of (the layer's check after each step, without decoding the 77 outputs one by
+    /// one): the body DOFs' accelerations, the carbody's speed and position, the torque command,
+    /// the drives' connector images and the wheelsets' wheel loads and creep forces.
+    fn outputs_finite(&self) -> bool {
+        let z = &self.saved.zhai;
+        let contact = self.system.core.contact().contacts_per_wheelset();
+        let images = self.images.get_or_init(|| self.compute_images());
+        z.a()[..BODY_DOFS].iter().all(|x| x.is_finite())
+            && z.v()[CARBODY + X].is_finite()
+            && (self.start_position_m + z.u()[CARBODY + X]).is_finite()
+            && self.saved.pending_torque_nm.is_finite()
+            && images
+                .iter()
+                .all(|d| d.to_array().iter().all(|x| x.is_finite()))
+            && self
+                .system
+                .core
+                .last_contact()
+                .forces
+                .iter()
+                .all(|f| (f.normal_n / contact).is_finite() && f.creep_n.is_finite())
+    }
+
     /// The value of output `vr`, if it is one. Decoded once: the drive block `k` and the place
     /// in it, or the body outputs above the blocks (this is on every communication step's path).
     fn output(&self, vr: u32) -> Option<f64> {
@@ -687,6 +711,11 @@ impl FmuModel for LocomotiveTrack {
         self.refresh_after_inputs()
     }
 
+    fn real_outputs_finite(&self) -> Option<bool> {
+        // Before initialisation every output reads 0 (the layer's scan is cheap enough then).
+        self.run.as_ref().map(Run::outputs_finite)
+    }
+
     fn set_real_input_derivative(
         &mut self,
         vr: u32,
@@ -851,5 +880,60 @@ impl FmuModel for LocomotiveTrack {
         )?;
         self.end_interpolation(h);
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod finite_output_tests {
+    use super::*;
+    use crate::fmi::Causality;
+    use crate::fmi::model::NullLog;
+
+    /// The layer's own check: every Real output read one by one.
+    fn every_output_finite(m: &LocomotiveTrack) -> bool {
+        LocomotiveTrack::variables()
+            .iter()
+            .filter(|v| v.class.causality == Causality::Output && v.class.var_type == VarType::Real)
+            .all(|v| m.get_real(v.vr).unwrap().is_finite())
+    }
+
+    fn stepped() -> LocomotiveTrack {
+        let mut m = LocomotiveTrack::new();
+        m.exit_initialization_mode(&mut NullLog).unwrap();
+        m.do_step(0.0, 1e-4, &mut NullLog).unwrap();
+        m
+    }
+
+    #[test]
+    fn the_fast_finite_check_sees_every_source_of_the_outputs() {
+        assert_eq!(LocomotiveTrack::new().real_outputs_finite(), None);
+        let m = stepped();
+        assert_eq!(m.real_outputs_finite(), Some(true));
+        assert!(every_output_finite(&m));
+        // Each source of the outputs made non-finite in turn: the fast check must say so (the
+        // layer then scans the outputs and names the culprit), and the scan must agree.
+        let poisons: [(&str, fn(&mut Run)); 6] = [
+            ("torque command", |r| r.saved.pending_torque_nm = f64::NAN),
+            ("car body position", |r| r.start_position_m = f64::INFINITY),
+            ("a motor's acceleration", |r| {
+                r.saved.zhai.state_mut()[2][dofs::motor(2) + X] = f64::NAN
+            }),
+            ("a wheelset's displacement (the drive images)", |r| {
+                r.saved.zhai.state_mut()[0][dofs::wheelset(3) + X] = f64::NAN;
+                r.images = std::cell::OnceCell::new();
+            }),
+            ("a wheel load", |r| {
+                r.system.core.last_contact_mut().forces[1].normal_n = f64::NAN
+            }),
+            ("a creep force", |r| {
+                r.system.core.last_contact_mut().forces[3].creep_n = f64::INFINITY
+            }),
+        ];
+        for (what, poison) in poisons {
+            let mut m = stepped();
+            poison(m.run.as_mut().unwrap());
+            assert_eq!(m.real_outputs_finite(), Some(false), "{what}");
+            assert!(!every_output_finite(&m), "{what}: no output shows it");
+        }
     }
 }
