@@ -897,6 +897,9 @@ mod finite_output_tests {
             .all(|v| m.get_real(v.vr).unwrap().is_finite())
     }
 
+    /// Makes one source of the outputs non-finite.
+    type Poison = fn(&mut Run);
+
     fn stepped() -> LocomotiveTrack {
         let mut m = LocomotiveTrack::new();
         m.exit_initialization_mode(&mut NullLog).unwrap();
@@ -912,7 +915,7 @@ mod finite_output_tests {
         assert!(every_output_finite(&m));
         // Each source of the outputs made non-finite in turn: the fast check must say so (the
         // layer then scans the outputs and names the culprit), and the scan must agree.
-        let poisons: [(&str, fn(&mut Run)); 6] = [
+        let poisons: [(&str, Poison); 6] = [
             ("torque command", |r| r.saved.pending_torque_nm = f64::NAN),
             ("car body position", |r| r.start_position_m = f64::INFINITY),
             ("a motor's acceleration", |r| {
