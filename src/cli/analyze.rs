@@ -2,7 +2,7 @@
 //! response CSV, simulated (`locogear simulate`/`cosim`: header cells `name [unit]`, first column
 //! `time [s]`, the drive's pinion or gear angle as tachometer) or measured (any time column by
 //! `--time-column`, a once-per-revolution tachometer as pulse times by `--pulses`). The input
-//! format is documented in README section "Analysing a response".
+//! format is documented in README section "Fault features of one channel".
 
 use std::fs;
 use std::path::{Path, PathBuf};
