@@ -102,7 +102,7 @@ fn bad_scenarios_exit_2_and_name_the_field() {
     )
     .unwrap();
     let out = dir.path().join("out");
-    let cases: [(Vec<&str>, &str); 4] = [
+    let cases: [(Vec<&str>, &str); 5] = [
         (
             vec!["--config", config.to_str().unwrap()],
             "track.pad_stiffness_n_m",
@@ -110,6 +110,9 @@ fn bad_scenarios_exit_2_and_name_the_field() {
         (vec!["--duration", "-1"], "duration_s"),
         (vec!["--duration", "0.01", "--step", "5e-4"], "step_s"),
         (vec!["--duration", "0.01", "--speed", "1000"], "speed_kmh"),
+        // 10,000 s at 100 km/h is 278 km of rail, past the 210 km an irregularity profile holds
+        // (2^23 samples at 0.025 m): refused up front in the run's terms.
+        (vec!["--duration", "10000"], "duration_s = 10000"),
     ];
     for (flags, field) in cases {
         let mut args = vec!["simulate", "--out", out.to_str().unwrap()];

@@ -60,6 +60,12 @@ impl IrregularityProfile {
         }
     }
 
+    /// Longest length of line a profile of `params` can cover (m): [`MAX_SAMPLES`] samples at
+    /// its spacing (about 210 km at the default 0.025 m).
+    pub(crate) fn longest_length_m(params: &IrregularityParams) -> f64 {
+        MAX_SAMPLES as f64 * params.sample_spacing_m
+    }
+
     /// Generate the profile of `params` covering at least `length_m` of track (m).
     ///
     /// The period is the next power-of-two number of samples above `max(length_m, 4 *

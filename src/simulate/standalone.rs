@@ -170,10 +170,25 @@ pub(crate) fn build_core<T: TrackModel>(
         )
         .into());
     }
-    let profile = IrregularityProfile::generate(
-        model.irregularity(),
-        irregularity_length_m(model, distance),
-    )?;
+    let irregularity = model.irregularity();
+    let irregularity_m = irregularity_length_m(model, distance);
+    let longest_m = IrregularityProfile::longest_length_m(irregularity);
+    if irregularity.class != 0 && irregularity_m > longest_m {
+        // Said in the run's terms: the profile's sample count means little to the user.
+        return Err(InputError::new(
+            "duration_s",
+            duration_s,
+            format!(
+                "the run covers {distance:.0} m and needs {irregularity_m:.0} m of rail \
+                 irregularity, more than the {longest_m:.0} m a profile holds (2^23 samples at \
+                 irregularity.sample_spacing_m = {} m): shorten the run, lower the speed or \
+                 coarsen the spacing",
+                irregularity.sample_spacing_m
+            ),
+        )
+        .into());
+    }
+    let profile = IrregularityProfile::generate(irregularity, irregularity_m)?;
     let mut core = VehicleTrackCore::new(vehicle, track, contact, profile, rear_wheel_start_m);
     core.coupler_force_n = -train_resistance_n(model.traction(), model.speed_m_s());
     Ok(core)
