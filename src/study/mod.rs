@@ -60,6 +60,15 @@ pub enum StudyError {
     /// The requested solver is not built yet.
     #[error("{0}")]
     SolverUnavailable(String),
+    /// A case's co-simulation failed while running (an FMU call failed during a step, or the
+    /// rows could not be written): not the user's input, unlike [`StudyError::SolverUnavailable`].
+    #[error("case {case}: co-simulation failed: {message}")]
+    Cosim {
+        /// Case number.
+        case: usize,
+        /// The failure, with its causes (component, call, status, the FMU's last log lines).
+        message: String,
+    },
     /// A case's run failed (the source says why).
     #[error("case {case}")]
     Sim {
@@ -130,6 +139,7 @@ impl StudyError {
             Self::Sim { source, .. } => Self::Sim { case, source },
             Self::CaseInput { source, .. } => Self::CaseInput { case, source },
             Self::Cancelled { .. } => Self::Cancelled { case },
+            Self::Cosim { message, .. } => Self::Cosim { case, message },
             other => other,
         }
     }

@@ -126,6 +126,31 @@ pub(crate) struct CosimSolver {
     pub ssp: std::path::PathBuf,
 }
 
+/// What a co-simulation error means for a study (the case number is set by the caller,
+/// [`StudyError::in_case`]): a failure while stepping or writing is the run's
+/// ([`StudyError::Cosim`], exit 1); a package, scenario or option the run could not start from is
+/// an unavailable solver (exit 2).
+pub(crate) fn cosim_study_error(e: crate::cosim::CosimError) -> StudyError {
+    use crate::cosim::CosimError;
+    match e {
+        CosimError::Cancelled { .. } => StudyError::Cancelled { case: 0 },
+        CosimError::Master(ref m) if matches!(**m, crate::master::MasterError::Step { .. }) => {
+            StudyError::Cosim {
+                case: 0,
+                message: crate::error::chain_message(&e),
+            }
+        }
+        CosimError::Output(_) => StudyError::Cosim {
+            case: 0,
+            message: crate::error::chain_message(&e),
+        },
+        e => StudyError::SolverUnavailable(format!(
+            "cosim solver: {}",
+            crate::error::chain_message(&e)
+        )),
+    }
+}
+
 impl CaseSolver for CosimSolver {
     fn run(
         &self,
@@ -149,17 +174,8 @@ impl CaseSolver for CosimSolver {
             cancelled,
             ..crate::cosim::CosimControl::default()
         };
-        let r =
-            crate::cosim::run_cosim_into(&options, &control, progress, &mut sink).map_err(|e| {
-                match e {
-                    // The case number is set by the caller (StudyError::in_case).
-                    crate::cosim::CosimError::Cancelled { .. } => StudyError::Cancelled { case: 0 },
-                    e => StudyError::SolverUnavailable(format!(
-                        "cosim solver: {}",
-                        crate::error::chain_message(&e)
-                    )),
-                }
-            })?;
+        let r = crate::cosim::run_cosim_into(&options, &control, progress, &mut sink)
+            .map_err(cosim_study_error)?;
         let summary = RunSummary {
             simulated_s: r.summary.simulated_s,
             wall_s: r.summary.wall_s,

@@ -305,3 +305,34 @@ fn ranking_puts_monotone_trends_first_then_the_largest_log_ratio() {
     );
     assert_eq!(trends[0].size_pct, vec![0.0, 20.0, 40.0, 60.0]);
 }
+
+#[test]
+fn a_cosim_failure_while_stepping_is_the_runs_not_the_users() {
+    use crate::cosim::CosimError;
+    use crate::master::{FmuError, MasterError, Status};
+    // A component call that fails at t = 1.2 s: exit 1 with the case, the component and the call,
+    // not "solver unavailable" (exit 2), which says the user asked for something missing.
+    let step = CosimError::Master(Box::new(MasterError::Step {
+        time_s: 1.2,
+        source: Box::new(FmuError::Call {
+            component: "drive3".into(),
+            call: "fmi2DoStep",
+            status: Status::Error,
+            log: vec!["output mesh_force = NaN".into()],
+        }),
+    }));
+    let e = super::solver::cosim_study_error(step).in_case(4);
+    assert!(matches!(e, StudyError::Cosim { case: 4, .. }), "{e:?}");
+    assert!(!e.is_bad_input());
+    let text = e.to_string();
+    for part in ["case 4", "drive3", "fmi2DoStep", "t = 1.2 s"] {
+        assert!(text.contains(part), "{part} missing from {text}");
+    }
+    let write = CosimError::Output("disk full".into());
+    assert!(!super::solver::cosim_study_error(write).is_bad_input());
+    // A refused option or package stays the user's.
+    let input = CosimError::Input(crate::InputError::new("step_s", 3e-5, "not a multiple"));
+    let e = super::solver::cosim_study_error(input);
+    assert!(matches!(e, StudyError::SolverUnavailable(_)), "{e:?}");
+    assert!(e.is_bad_input());
+}
