@@ -36,9 +36,6 @@
 
 use std::f64::consts::PI;
 
-use ndarray::Array2;
-use ndarray::linalg::general_mat_mul;
-
 use crate::InputError;
 
 /// Passband edge as a fraction of the output rate: content up to `0.4 fs_out` is kept.
@@ -148,9 +145,9 @@ pub(crate) type Emit<'a, E> = dyn FnMut(f64, &[f64]) -> Result<(), E> + 'a;
 /// the block `b` of rows `i = (b - 1) L + 1 + r`, `r = 0..L-1` (block 0 holds row 0 alone, at
 /// `r = L - 1`), enters the `2 q + B` outputs `k = (b - 1) B - q + 1 + p`, `p = 0..2q+B-1`, with
 /// the taps `T[p][r] = h[(p + 1) M - 1 - r]` (zero outside `0..N`), so
-/// `S[2q+B x width] += T[2q+B x L] X[L x width]` (the `matrixmultiply` kernels through
-/// `ndarray`, which pick the widest SIMD the processor has at run time; the width is padded with
-/// zero channels to a multiple of [`WIDTH_MULTIPLE`] so that no kernel works on a partial tile).
+/// `S[2q+B x width] += T[2q+B x L] X[L x width]` ([`block_product`], vectorised for the widest
+/// SIMD the processor has, chosen at run time; the width is padded with zero channels to a
+/// multiple of [`WIDTH_MULTIPLE`] so that no tile is partial).
 /// The block completes the outputs up to `b B - q`, which are emitted after its product (an
 /// output whose window ends inside a block has zero taps for the block's later rows, so the
 /// product gives its sum). The sums differ from row-by-row ones only by rounding (another order
@@ -166,17 +163,26 @@ pub struct Decimator {
     /// The last `R = N + L` input rows, row `i` at slot `i mod R` (for the outputs near the
     /// ends).
     ring: Vec<f64>,
-    /// `T`, `(2q + B) x L`: the taps each row of a block gives each open output (struct doc).
-    tap_matrix: Array2<f64>,
-    /// `X`, `L x padded width`: the rows of the current block, row `i` at `(i - 1) mod L`, the
-    /// padding channels zero.
-    block: Array2<f64>,
+    /// `T` transposed, `L x (2q + B)` row-major: the taps `T[p][r]` of block row `r` for every
+    /// open output `p` (struct doc), so that [`block_product`] reads a tile's taps as one
+    /// contiguous group.
+    taps_by_row: Vec<f64>,
+    /// Open outputs per block product, `2 q + B`.
+    open: usize,
+    /// Rows per block, `L = B M`.
+    block_rows: usize,
+    /// Channels per row of `block` and `pending`: `width` padded to a multiple of
+    /// [`WIDTH_MULTIPLE`].
+    padded: usize,
+    /// `X`, `L x padded` row-major: the rows of the current block, row `i` at `(i - 1) mod L`,
+    /// the padding channels zero.
+    block: Vec<f64>,
     /// Running sums of the outputs whose window has started, one padded row each: rows
     /// `base..base + 2q + B` hold the outputs `base_out..base_out + 2q + B`, the rows after
     /// them are zero (the sums of outputs not yet started). The window moves down `B` rows per
     /// block and is copied back to the top when it reaches the bottom, so that it is always one
     /// contiguous matrix for the product.
-    pending: Array2<f64>,
+    pending: Vec<f64>,
     /// First row of the window in `pending`.
     base: usize,
     /// Output index held by row `base` (`(b - 1) B - q + 1` for the next block `b`; negative at
@@ -216,12 +222,13 @@ impl Decimator {
         let q = delay / factor;
         let open = 2 * q + OUTPUTS_PER_BLOCK;
         let rows = OUTPUTS_PER_BLOCK * factor;
-        let tap_matrix = Array2::from_shape_fn((open, rows), |(p, r)| {
-            match ((p + 1) * factor).checked_sub(1 + r) {
+        let taps_by_row = (0..rows)
+            .flat_map(|r| (0..open).map(move |p| (r, p)))
+            .map(|(r, p)| match ((p + 1) * factor).checked_sub(1 + r) {
                 Some(j) if j < n => taps[j],
                 _ => 0.0,
-            }
-        });
+            })
+            .collect();
         let padded = width.div_ceil(WIDTH_MULTIPLE) * WIDTH_MULTIPLE;
         let ring_rows = n + rows;
         Ok(Self {
@@ -229,9 +236,12 @@ impl Decimator {
             taps,
             width,
             ring: vec![0.0; ring_rows * width],
-            tap_matrix,
-            block: Array2::zeros((rows, padded)),
-            pending: Array2::zeros((open + PENDING_SPARE_ROWS, padded)),
+            taps_by_row,
+            open,
+            block_rows: rows,
+            padded,
+            block: vec![0.0; rows * padded],
+            pending: vec![0.0; (open + PENDING_SPARE_ROWS) * padded],
             base: 0,
             base_out: -((q + OUTPUTS_PER_BLOCK) as i64) + 1,
             times: vec![0.0; ring_rows],
@@ -266,7 +276,7 @@ impl Decimator {
         if self.factor == 1 {
             0
         } else {
-            self.delay() + self.block.nrows() - 1
+            self.delay() + self.block_rows - 1
         }
     }
 
@@ -289,21 +299,18 @@ impl Decimator {
         }
         let newest = self.count;
         self.count += 1;
-        let l = self.block.nrows() as u64;
+        let l = self.block_rows as u64;
         // Row i at (i - 1) mod L of the block (struct doc); the block ends with i = b L.
         let r = ((newest + l - 1) % l) as usize;
-        let padded = self.block.ncols();
-        let rows = self.block.as_slice_mut().expect("standard layout");
-        rows[r * padded..r * padded + w].copy_from_slice(row);
+        let padded = self.padded;
+        self.block[r * padded..r * padded + w].copy_from_slice(row);
         if newest % l != 0 {
             return Ok(());
         }
         // The block is complete: its product completes the outputs whose window ends in it.
-        let open = self.tap_matrix.nrows();
-        let mut sums = self
-            .pending
-            .slice_mut(ndarray::s![self.base..self.base + open, ..]);
-        general_mat_mul(1.0, &self.tap_matrix, &self.block, 1.0, &mut sums);
+        let open = self.open;
+        let sums = &mut self.pending[self.base * padded..(self.base + open) * padded];
+        block_product(&self.taps_by_row, &self.block, padded, sums);
         let (m, d) = (self.factor as u64, self.delay() as u64);
         while self.next_out * m + d <= newest {
             self.emit_next(newest, false, emit)?;
@@ -311,17 +318,12 @@ impl Decimator {
         // The next block's window: B rows down, its last B rows (new outputs) zero.
         self.base += OUTPUTS_PER_BLOCK;
         self.base_out += OUTPUTS_PER_BLOCK as i64;
-        if self.base + open > self.pending.nrows() {
+        if (self.base + open) * padded > self.pending.len() {
+            // The still open outputs' rows back to the top, the rest zero.
             let (base, still_open) = (self.base, open - OUTPUTS_PER_BLOCK);
-            for i in 0..still_open {
-                let (mut to, from) = self
-                    .pending
-                    .multi_slice_mut((ndarray::s![i, ..], ndarray::s![base + i, ..]));
-                to.assign(&from);
-            }
             self.pending
-                .slice_mut(ndarray::s![still_open.., ..])
-                .fill(0.0);
+                .copy_within(base * padded..(base + still_open) * padded, 0);
+            self.pending[still_open * padded..].fill(0.0);
             self.base = 0;
         }
         Ok(())
@@ -352,10 +354,8 @@ impl Decimator {
             // Summed block by block in push, which calls this at the end of a block only:
             // output `next_out` is row `base + p` of `pending`, `p = next_out - base_out`.
             let p = (self.next_out as i64 - self.base_out) as usize;
-            let padded = self.block.ncols();
-            let sums = self.pending.as_slice().expect("standard layout");
-            let start = (self.base + p) * padded;
-            self.acc.copy_from_slice(&sums[start..start + w]);
+            let start = (self.base + p) * self.padded;
+            self.acc.copy_from_slice(&self.pending[start..start + w]);
         } else {
             self.acc.iter_mut().for_each(|a| *a = 0.0);
             let last_i = last as i64;
@@ -377,6 +377,91 @@ impl Decimator {
         let t = self.times[((centre as u64) % ring_rows) as usize];
         self.next_out += 1;
         emit(t, &self.acc)
+    }
+}
+
+/// Outputs per tile of [`block_product`] (the open outputs, `2 q + B = 48`, are a whole number
+/// of them; a remainder would go through the one-output loop).
+const TILE_OUTPUTS: usize = 6;
+
+/// `S += T X` for one block (struct doc): `sums` holds the open outputs' running sums, `open`
+/// rows of `padded` channels; `block` the block's `L` rows of `padded` channels; `taps_by_row` is
+/// `T` transposed (`L x open`). Tiles of 6 outputs by 8 channels (`padded` is a multiple of
+/// [`WIDTH_MULTIPLE`]) keep their 48 sums in registers over the block's rows: 12 four-wide
+/// multiply-adds per 2 loads of `X` and 6 of `T`. With FMA (detected at run time, as
+/// `matrixmultiply`'s kernels did before) each multiply-add is one fused instruction, so the sums
+/// carry one rounding less than a separate multiply and add.
+fn block_product(taps_by_row: &[f64], block: &[f64], padded: usize, sums: &mut [f64]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("fma") {
+        return block_product_fused(taps_by_row, block, padded, sums);
+    }
+    block_product_plain(taps_by_row, block, padded, sums);
+}
+
+/// [`block_product`] with fused multiply-adds (only called where the processor has FMA).
+#[cfg(target_arch = "x86_64")]
+#[multiversion::multiversion(targets("x86_64+avx+avx2+fma"))]
+fn block_product_fused(taps_by_row: &[f64], block: &[f64], padded: usize, sums: &mut [f64]) {
+    block_product_tiles(taps_by_row, block, padded, sums, |t, x, acc| {
+        t.mul_add(x, acc)
+    });
+}
+
+/// [`block_product`] with a multiply and an add.
+#[multiversion::multiversion(targets("x86_64+avx+avx2"))]
+fn block_product_plain(taps_by_row: &[f64], block: &[f64], padded: usize, sums: &mut [f64]) {
+    block_product_tiles(taps_by_row, block, padded, sums, |t, x, acc| t * x + acc);
+}
+
+/// The tile loops of [`block_product`], `madd(t, x, acc)` being `acc + t x`.
+#[inline(always)]
+fn block_product_tiles(
+    taps_by_row: &[f64],
+    block: &[f64],
+    padded: usize,
+    sums: &mut [f64],
+    madd: impl Fn(f64, f64, f64) -> f64 + Copy,
+) {
+    const LANES: usize = WIDTH_MULTIPLE;
+    let open = sums.len() / padded;
+    debug_assert_eq!(taps_by_row.len(), block.len() / padded * open);
+    let tiled = open - open % TILE_OUTPUTS;
+    for p0 in (0..tiled).step_by(TILE_OUTPUTS) {
+        for c0 in (0..padded).step_by(LANES) {
+            let mut acc = [[0.0; LANES]; TILE_OUTPUTS];
+            // One row of the block and its taps at a time; the tile's slices are at fixed
+            // offsets of each, so their bounds checks do not depend on the row.
+            for (row, taps) in block
+                .chunks_exact(padded)
+                .zip(taps_by_row.chunks_exact(open))
+            {
+                let x: &[f64; LANES] = row[c0..c0 + LANES].try_into().unwrap();
+                let t: &[f64; TILE_OUTPUTS] = taps[p0..p0 + TILE_OUTPUTS].try_into().unwrap();
+                for (a, &tp) in acc.iter_mut().zip(t) {
+                    for (s, &xc) in a.iter_mut().zip(x) {
+                        *s = madd(tp, xc, *s);
+                    }
+                }
+            }
+            for (i, a) in acc.iter().enumerate() {
+                let row = &mut sums[(p0 + i) * padded + c0..][..LANES];
+                for (s, v) in row.iter_mut().zip(a) {
+                    *s += v;
+                }
+            }
+        }
+    }
+    for p in tiled..open {
+        let out = &mut sums[p * padded..(p + 1) * padded];
+        for (row, taps) in block
+            .chunks_exact(padded)
+            .zip(taps_by_row.chunks_exact(open))
+        {
+            for (s, &x) in out.iter_mut().zip(row) {
+                *s = madd(taps[p], x, *s);
+            }
+        }
     }
 }
 
@@ -542,6 +627,96 @@ mod tests {
         for (k, v) in y.iter().enumerate() {
             let want = 3.0 + 0.25 * (k * m) as f64;
             assert!((v - want).abs() < 1e-9 * want, "k = {k}: {v} vs {want}");
+        }
+    }
+
+    /// Reproducible values in [-1, 1) (a 64-bit LCG's top bits).
+    fn noise(n: usize, seed: u64) -> Vec<f64> {
+        let mut state = seed;
+        (0..n)
+            .map(|_| {
+                state = state
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                (state >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_block_kernel_is_the_matrix_product_written_per_entry() {
+        // 9 outputs (one whole tile of 6 and a remainder of 3), 5 rows, 16 channels.
+        let (open, rows, padded) = (9, 5, 16);
+        let taps = noise(rows * open, 1);
+        let block = noise(rows * padded, 2);
+        let start = noise(open * padded, 3);
+        let mut expected = start.clone();
+        for p in 0..open {
+            for c in 0..padded {
+                for r in 0..rows {
+                    expected[p * padded + c] += taps[r * open + p] * block[r * padded + c];
+                }
+            }
+        }
+        let check = |sums: &[f64], what: &str| {
+            for (i, (a, b)) in sums.iter().zip(&expected).enumerate() {
+                assert!((a - b).abs() <= 1e-14, "{what} [{i}]: {a} vs {b}");
+            }
+        };
+        let mut sums = start.clone();
+        block_product(&taps, &block, padded, &mut sums);
+        check(&sums, "dispatched");
+        let mut sums = start.clone();
+        block_product_plain(&taps, &block, padded, &mut sums);
+        check(&sums, "plain");
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("fma") {
+            let mut sums = start.clone();
+            block_product_fused(&taps, &block, padded, &mut sums);
+            check(&sums, "fused");
+        }
+    }
+
+    #[test]
+    fn streaming_many_channels_is_the_filter_written_per_output() {
+        // y_k = sum_n h[n] x[k M + D - n], the record continued by point reflection at both
+        // ends (module doc), against the block-product stream, on 13 channels (padded to 16).
+        for factor in [2, 5, 7] {
+            let (width, len) = (13, 1500);
+            let x = noise(width * len, factor as u64);
+            let mut d = Decimator::new(factor, width).unwrap();
+            let (taps, delay) = (d.taps().to_vec(), d.delay() as i64);
+            let mut out: Vec<Vec<f64>> = Vec::new();
+            let mut emit = |_t: f64, y: &[f64]| -> Result<(), ()> {
+                out.push(y.to_vec());
+                Ok(())
+            };
+            for i in 0..len {
+                d.push(i as f64, &x[i * width..(i + 1) * width], &mut emit)
+                    .unwrap();
+            }
+            d.finish(&mut emit).unwrap();
+            assert_eq!(out.len(), len.div_ceil(factor), "M = {factor}");
+            let last = len as i64 - 1;
+            for (k, y) in out.iter().enumerate() {
+                for c in 0..width {
+                    let at = |i: usize| x[i * width + c];
+                    let expected: f64 = taps
+                        .iter()
+                        .enumerate()
+                        .map(|(n, &h)| {
+                            let (sign, c0, c1, j) =
+                                reflect((k * factor) as i64 + delay - n as i64, last);
+                            h * (sign * at(j as usize) + c0 * at(0) + c1 * at(len - 1))
+                        })
+                        .sum();
+                    assert!(
+                        (y[c] - expected).abs() <= 1e-13,
+                        "M = {factor}, output {k}, channel {c}: {} vs {expected}",
+                        y[c]
+                    );
+                }
+            }
         }
     }
 
