@@ -392,14 +392,17 @@ const TILE_OUTPUTS: usize = 6;
 /// `matrixmultiply`'s kernels did before) each multiply-add is one fused instruction, so the sums
 /// carry one rounding less than a separate multiply and add.
 fn block_product(taps_by_row: &[f64], block: &[f64], padded: usize, sums: &mut [f64]) {
+    // The fused version only where its one target applies: elsewhere `mul_add` would be a
+    // library call per multiply-add.
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("fma") {
+    if std::arch::is_x86_feature_detected!("fma") && std::arch::is_x86_feature_detected!("avx2") {
         return block_product_fused(taps_by_row, block, padded, sums);
     }
     block_product_plain(taps_by_row, block, padded, sums);
 }
 
-/// [`block_product`] with fused multiply-adds (only called where the processor has FMA).
+/// [`block_product`] with fused multiply-adds (only called where the processor has AVX2 and
+/// FMA).
 #[cfg(target_arch = "x86_64")]
 #[multiversion::multiversion(targets("x86_64+avx+avx2+fma"))]
 fn block_product_fused(taps_by_row: &[f64], block: &[f64], padded: usize, sums: &mut [f64]) {
@@ -670,7 +673,8 @@ mod tests {
         block_product_plain(&taps, &block, padded, &mut sums);
         check(&sums, "plain");
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("fma") {
+        if std::arch::is_x86_feature_detected!("fma") && std::arch::is_x86_feature_detected!("avx2")
+        {
             let mut sums = start.clone();
             block_product_fused(&taps, &block, padded, &mut sums);
             check(&sums, "fused");
