@@ -511,6 +511,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if let Some(warning) = rated.output_rate_warning() {
         eprintln!("warning: {warning}");
     }
+    if let Some(warning) =
+        crate::cli::simulate::csv_size_warning(stop_s, sample_rate, columns.len())
+    {
+        eprintln!("warning: {warning}");
+    }
     let options = CosimOptions {
         ssp: system.path.clone(),
         step_s: args.step.unwrap_or(LOCOMOTIVE_STEP_S),

@@ -117,6 +117,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     // Said when the run starts (its first progress report), so that bad input is the first
     // thing on stderr.
     let mut rate_warning = s.output_rate_warning();
+    let mut size_warning = csv_size_warning(s.duration_s, s.sample_rate_hz, columns.len());
     let bar = if std::io::stderr().is_terminal() {
         let bar = ProgressBar::new(1000);
         bar.set_style(
@@ -135,7 +136,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let result = run_scenario_into(
         &s,
         &mut |f| {
-            if let Some(warning) = rate_warning.take() {
+            for warning in [rate_warning.take(), size_warning.take()]
+                .into_iter()
+                .flatten()
+            {
                 bar.suspend(|| eprintln!("warning: {warning}"));
             }
             bar.set_position((f * 1000.0) as u64)
@@ -165,6 +169,28 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         args.out.display()
     );
     Ok(())
+}
+
+/// Bytes per CSV cell, about: Ryu's shortest digits of an acceleration or force with its
+/// separator (measured: 33.04 GB for the 30,000,001 rows of 66 columns of a 3,000 s default run).
+const CSV_BYTES_PER_CELL: f64 = 16.7;
+
+/// Estimated size above which [`csv_size_warning`] speaks (bytes).
+const CSV_WARN_BYTES: f64 = 1e9;
+
+/// A warning when `responses.csv` of `duration_s` at `rate_hz` with `columns` channels (plus the
+/// time) will be large, with the estimate and how to make it smaller; None below 1 GB.
+pub(crate) fn csv_size_warning(duration_s: f64, rate_hz: f64, columns: usize) -> Option<String> {
+    let rows = (duration_s * rate_hz).floor() + 1.0;
+    let bytes = rows * (columns + 1) as f64 * CSV_BYTES_PER_CELL;
+    (bytes > CSV_WARN_BYTES).then(|| {
+        format!(
+            "responses.csv will be about {:.1} GB ({rows:.0} rows of {} columns at {rate_hz} Hz); \
+             --channels or a lower --sample-rate makes it smaller",
+            bytes / 1e9,
+            columns + 1
+        )
+    })
 }
 
 /// A `responses.csv` of the channels `columns`, created at the first row (shared with `cosim`).
@@ -216,5 +242,26 @@ impl ChannelSink for LazyCsv {
             Some(w) => w.finish(),
             None => Ok(()),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_large_responses_csv_is_announced_with_its_size_and_the_remedy() {
+        // The 3,000 s default run (65 channels and the time at 10 kHz) wrote 33.04 GB, measured
+        // 2026-12-17.
+        let channels = locogear::simulate::channels::channel_specs().len();
+        assert_eq!(channels, 65);
+        let w = csv_size_warning(3000.0, 10_000.0, channels).expect("a 33 GB file is announced");
+        assert!(w.contains("about 33.1 GB"), "{w}");
+        assert!(w.contains("30000001 rows of 66 columns"), "{w}");
+        assert!(w.contains("--channels"), "{w}");
+        // The default 10 s run (0.11 GB) and a long run of one channel (1.0e9 bytes at 3,000 s,
+        // just at the threshold; 0.5 GB at 1,500 s) are not.
+        assert_eq!(csv_size_warning(10.0, 10_000.0, channels), None);
+        assert_eq!(csv_size_warning(1500.0, 10_000.0, 1), None);
     }
 }
