@@ -349,7 +349,9 @@ fn has_locomotive(path: &Path) -> bool {
 }
 
 /// `component.variable=value`: true/false as Boolean, a whole number as Integer (set as a Real
-/// on a Real variable), another number as Real, anything else as String.
+/// on a Real variable), another number as Real, anything else as String. NaN and the
+/// infinities (`nan`, `inf`, ...) are refused: no FMU parameter takes them, and as text they
+/// would only meet the Real variable with a type error.
 fn parse_set(text: &str) -> anyhow::Result<(String, Value)> {
     let (name, value) = text
         .split_once('=')
@@ -361,6 +363,13 @@ fn parse_set(text: &str) -> anyhow::Result<(String, Value)> {
         _ => match (value.parse::<i32>(), value.parse::<f64>()) {
             (Ok(i), _) => Value::Integer(i),
             (_, Ok(x)) if x.is_finite() => Value::Real(x),
+            (_, Ok(x)) => {
+                return Err(BadInput(format!(
+                    "--set {}={value}: {x} is not a finite number (NaN and infinities are refused)",
+                    name.trim()
+                ))
+                .into());
+            }
             _ => Value::String(value.to_string()),
         },
     };
@@ -640,4 +649,31 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         args.out.display()
     );
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn set_values_take_their_type_and_refuse_non_finite_numbers() {
+        assert_eq!(
+            parse_set("drive1.crack.depth = 0.005").unwrap(),
+            ("drive1.crack.depth".to_string(), Value::Real(0.005))
+        );
+        assert_eq!(parse_set("a.n=3").unwrap().1, Value::Integer(3));
+        assert_eq!(parse_set("a.b=true").unwrap().1, Value::Boolean(true));
+        assert_eq!(
+            parse_set("a.s=ballast").unwrap().1,
+            Value::String("ballast".into())
+        );
+        for bad in ["nan", "NaN", "inf", "-infinity"] {
+            let e = parse_set(&format!("drive1.crack.depth={bad}")).unwrap_err();
+            assert!(e.is::<BadInput>(), "{bad}: exit code 2");
+            let text = e.to_string();
+            assert!(text.contains("drive1.crack.depth"), "{text}");
+            assert!(text.contains("not a finite number"), "{text}");
+        }
+        assert!(parse_set("no equals sign").unwrap_err().is::<BadInput>());
+    }
 }
