@@ -81,7 +81,7 @@ pub struct Args {
     #[arg(long, num_args = 1.., value_name = "COMPONENT.VARIABLE")]
     record: Vec<String>,
     /// Set a start value or parameter before initialisation, overriding the package's bindings
-    /// (`component.variable=value`: a number, true/false, or text). Repeatable.
+    /// (`component.variable=value`: a finite number, true/false, or text). Repeatable.
     #[arg(long, value_name = "COMPONENT.VARIABLE=VALUE")]
     set: Vec<String>,
     /// Output folder for responses.csv and summary.json (every command's default is `<command>-out`).
