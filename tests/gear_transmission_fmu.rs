@@ -343,3 +343,129 @@ fn output_derivatives_are_those_of_the_sub_step_polynomial() {
             .any(|r| r.message.contains("maxOutputDerivativeOrder"))
     );
 }
+
+/// The eleven inputs in value-reference order (0..=10) and the values of a rolling drive.
+const INPUT_VRS: [u32; 11] = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10];
+
+fn rolling_inputs(t: f64) -> [f64; 11] {
+    let (x, z) = (1e-5 * (300.0 * t).sin(), 2e-5 * (500.0 * t).cos());
+    [
+        2000.0,
+        OMEGA_G * t,
+        OMEGA_G,
+        x,
+        z,
+        3e-3,
+        -1e-2,
+        0.5 * x,
+        0.7 * z,
+        1e-3,
+        4e-3,
+    ]
+}
+
+/// Each value of `vrs` through its own fmi2GetReal call.
+fn one_by_one(h: &mut Harness<GearTransmission>, vrs: &[u32]) -> Vec<u64> {
+    vrs.iter()
+        .map(|&vr| {
+            let (s, x) = h.get_real(&[vr]);
+            assert_eq!(s, fmi2OK, "{vr}");
+            x[0].to_bits()
+        })
+        .collect()
+}
+
+#[test]
+fn runs_of_consecutive_references_give_what_one_by_one_calls_give() {
+    // The layer hands a run of consecutive references of one class to the model in one call
+    // (FmuModel::get_real_run and the like); a master passing the same references in any
+    // grouping must see the same values and the same run.
+    let (mut runs, mut each) = (started(2000.0, 0.0), started(2000.0, 0.0));
+    for n in 0..4 {
+        let t = n as f64 * H;
+        let u = rolling_inputs(t);
+        assert_eq!(runs.set_real(&INPUT_VRS, &u), fmi2OK);
+        for (&vr, &x) in INPUT_VRS.iter().zip(&u) {
+            assert_eq!(each.set_real(&[vr], &[x]), fmi2OK);
+        }
+        // derivatives order-major (runs) against one call per value, interleaved
+        let rates: Vec<f64> = (0..22)
+            .map(|i| 1e-3 * (i as f64 - 7.0) * (n + 1) as f64)
+            .collect();
+        let vrs: Vec<u32> = INPUT_VRS.iter().chain(&INPUT_VRS).copied().collect();
+        let orders: Vec<i32> = (0..22).map(|i| 1 + i / 11).collect();
+        assert_eq!(
+            runs.set_real_input_derivatives(&vrs, &orders, &rates),
+            fmi2OK
+        );
+        for i in [
+            3, 14, 0, 21, 1, 12, 2, 13, 4, 15, 5, 16, 6, 17, 7, 18, 8, 19, 9, 20, 10, 11,
+        ] {
+            let s = each.set_real_input_derivatives(&[vrs[i]], &[orders[i]], &[rates[i]]);
+            assert_eq!(s, fmi2OK);
+        }
+        assert_eq!(runs.do_step(t, H), fmi2OK, "{:?}", runs.log());
+        assert_eq!(each.do_step(t, H), fmi2OK, "{:?}", each.log());
+        // a mixed request: all outputs, the inputs, a repeat and a reversed pair
+        let mixed: Vec<u32> = OUTPUTS
+            .iter()
+            .chain(&INPUT_VRS)
+            .chain(&[105, 104, 103, 0])
+            .copied()
+            .collect();
+        let (s, together) = runs.get_real(&mixed);
+        assert_eq!(s, fmi2OK);
+        let together: Vec<u64> = together.iter().map(|x| x.to_bits()).collect();
+        assert_eq!(together, one_by_one(&mut each, &mixed), "step {n}");
+        let orders: Vec<i32> = (0..30).map(|i| 1 + i / 10).collect();
+        let vrs: Vec<u32> = (0..30).map(|i| OUTPUTS[i % 10]).collect();
+        let (s, together) = runs.get_real_output_derivatives(&vrs, &orders);
+        assert_eq!(s, fmi2OK);
+        for (i, x) in together.iter().enumerate() {
+            let (s, alone) = each.get_real_output_derivatives(&[vrs[i]], &[orders[i]]);
+            assert_eq!(s, fmi2OK);
+            assert_eq!(
+                x.to_bits(),
+                alone[0].to_bits(),
+                "order {} of {}",
+                orders[i],
+                vrs[i]
+            );
+        }
+    }
+    // the drive moved: the comparison above is not of zeros
+    let (_, out) = runs.get_real(&OUTPUTS);
+    assert!(out[5].abs() > 100.0, "mesh force {}", out[5]);
+}
+
+#[test]
+fn a_bad_value_inside_a_run_is_named_and_nothing_of_the_call_is_set() {
+    let mut h = started(2000.0, 0.0);
+    let before = h.get_real(&INPUT_VRS).1;
+    let mut u = rolling_inputs(0.0);
+    u[4] = f64::NAN;
+    assert_eq!(h.set_real(&INPUT_VRS, &u), fmi2Error);
+    let message = h.log().last().unwrap().message.clone();
+    assert!(
+        message.contains("gear_center_z") && message.contains("NaN"),
+        "{message}"
+    );
+    let after = h.get_real(&INPUT_VRS).1;
+    assert_eq!(
+        before.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+        after.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+        "a refused call writes nothing"
+    );
+    // an unknown reference right after a run of outputs is named
+    let mut h = started(2000.0, 0.0);
+    assert_eq!(h.do_step(0.0, H), fmi2OK);
+    assert_eq!(h.get_real(&[100, 101, 102, 110]).0, fmi2Error);
+    let message = h.log().last().unwrap().message.clone();
+    assert!(message.contains("unknown value reference 110"), "{message}");
+    // an order the model does not take, inside a run of inputs of that order
+    let mut h = started(2000.0, 0.0);
+    let s = h.set_real_input_derivatives(&[1, 2, 3], &[3, 3, 3], &[1.0, 2.0, 3.0]);
+    assert_eq!(s, fmi2Error);
+    let message = h.log().last().unwrap().message.clone();
+    assert!(message.contains("order 3"), "{message}");
+}

@@ -562,12 +562,37 @@ pub unsafe fn fmi2GetReal<M: FmuModel>(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    // SAFETY: forwarded module contract.
-    unsafe {
-        get::<M, f64>(c, FnId::GetReal, VarType::Real, vr, nvr, value, |i, r| {
-            i.get_real(r)
-        })
-    }
+    // SAFETY: `c` is null or a live instance of M (module contract).
+    let inst = unsafe { instance::<M>(c) };
+    run(
+        inst,
+        FnId::GetReal,
+        || format!("nvr={nvr}"),
+        |inst| {
+            // SAFETY: `vr` and `value` point to `nvr` elements (module contract).
+            let (vrs, out) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
+            prepare_initial_outputs(inst, vrs)?;
+            let mut i = 0;
+            while i < vrs.len() {
+                let r = vrs[i];
+                match inst.lookup.run(&vrs[i..]) {
+                    // Consecutive Real variables of one class: one model call for the run.
+                    Some((class, n)) if n > 1 && class.var_type == VarType::Real => {
+                        inst.model
+                            .get_real_run(r, &mut out[i..i + n])
+                            .map_err(model_err)?;
+                        i += n;
+                    }
+                    _ => {
+                        class_of(inst, r, VarType::Real)?;
+                        out[i] = inst.get_real(r).map_err(model_err)?;
+                        i += 1;
+                    }
+                }
+            }
+            Ok(fmi2OK)
+        },
+    )
 }
 
 /// `fmi2GetInteger`.
@@ -658,19 +683,63 @@ pub unsafe fn fmi2SetReal<M: FmuModel>(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    // SAFETY: forwarded module contract.
-    unsafe {
-        set::<M, f64>(
-            c,
-            FnId::SetReal,
-            VarType::Real,
-            vr,
-            nvr,
-            value,
-            refuse_real,
-            |i, r, v| i.set_real(r, v),
-        )
-    }
+    // SAFETY: `c` is null or a live instance of M (module contract).
+    let inst = unsafe { instance::<M>(c) };
+    run(
+        inst,
+        FnId::SetReal,
+        || format!("nvr={nvr}"),
+        |inst| {
+            // SAFETY: `vr` and `value` point to `nvr` elements (module contract).
+            let (vrs, vals) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
+            let initializing =
+                matches!(inst.phase, Phase::Instantiated | Phase::InitializationMode);
+            // Every reference and value checked before the first is written (as `set`): a run
+            // of settable Reals of one class with finite values passes at once, anything else
+            // goes through `settable` and `refuse_real`, which say why.
+            let mut i = 0;
+            while i < vrs.len() {
+                match inst.lookup.run(&vrs[i..]) {
+                    Some((class, n))
+                        if n > 1
+                            && class.var_type == VarType::Real
+                            && class_settable(class, initializing)
+                            && vals[i..i + n].iter().all(|x| x.is_finite()) =>
+                    {
+                        i += n;
+                    }
+                    _ => {
+                        if let Some(why) =
+                            refuse_real(settable(inst, vrs[i], VarType::Real)?, vals[i])
+                        {
+                            return Err(why);
+                        }
+                        i += 1;
+                    }
+                }
+            }
+            let mut i = 0;
+            while i < vrs.len() {
+                let r = vrs[i];
+                match inst.lookup.run(&vrs[i..]) {
+                    Some((class, n)) if n > 1 && class.var_type == VarType::Real => {
+                        inst.model
+                            .set_real_run(r, &vals[i..i + n])
+                            .map_err(model_err)?;
+                        i += n;
+                    }
+                    _ => {
+                        inst.set_real(r, vals[i]).map_err(model_err)?;
+                        i += 1;
+                    }
+                }
+            }
+            if nvr > 0 {
+                inst.model.real_inputs_set().map_err(model_err)?;
+            }
+            Ok(fmi2OK)
+        },
+    )
 }
 
 /// `fmi2SetInteger`.
@@ -954,11 +1023,31 @@ pub unsafe fn fmi2SetRealInputDerivatives<M: FmuModel>(
                     slice(value, n, "value")?,
                 )
             };
-            for ((&r, &k), &x) in vrs.iter().zip(orders).zip(values) {
-                derivative_variable(inst, r, Causality::Input, k)?;
-                inst.model
-                    .set_real_input_derivative(r, k as u32, x)
-                    .map_err(model_err)?;
+            let mut i = 0;
+            while i < vrs.len() {
+                let (r, k) = (vrs[i], orders[i]);
+                match inst.lookup.run(&vrs[i..]) {
+                    // Consecutive Real inputs of one class, the same order: one model call.
+                    Some((class, n))
+                        if n > 1
+                            && class.var_type == VarType::Real
+                            && class.causality == Causality::Input
+                            && k >= 1 =>
+                    {
+                        let n = orders[i..i + n].iter().take_while(|&&o| o == k).count();
+                        inst.model
+                            .set_real_input_derivative_run(r, k as u32, &values[i..i + n])
+                            .map_err(model_err)?;
+                        i += n;
+                    }
+                    _ => {
+                        derivative_variable(inst, r, Causality::Input, k)?;
+                        inst.model
+                            .set_real_input_derivative(r, k as u32, values[i])
+                            .map_err(model_err)?;
+                        i += 1;
+                    }
+                }
             }
             Ok(fmi2OK)
         },
@@ -993,18 +1082,38 @@ pub unsafe fn fmi2GetRealOutputDerivatives<M: FmuModel>(
                     slice_mut(value, n, "value")?,
                 )
             };
-            for ((&r, &k), o) in vrs.iter().zip(orders).zip(out.iter_mut()) {
-                derivative_variable(inst, r, Causality::Output, k)?;
-                if k as u32 > M::MAX_OUTPUT_DERIVATIVE_ORDER {
-                    return Err(format!(
-                        "order {k} of value reference {r}: beyond maxOutputDerivativeOrder = {}",
-                        M::MAX_OUTPUT_DERIVATIVE_ORDER
-                    ));
+            let mut i = 0;
+            while i < vrs.len() {
+                let (r, k) = (vrs[i], orders[i]);
+                match inst.lookup.run(&vrs[i..]) {
+                    // Consecutive Real outputs of one class, the same valid order: one call.
+                    Some((class, n))
+                        if n > 1
+                            && class.var_type == VarType::Real
+                            && class.causality == Causality::Output
+                            && (1..=M::MAX_OUTPUT_DERIVATIVE_ORDER as i32).contains(&k) =>
+                    {
+                        let n = orders[i..i + n].iter().take_while(|&&o| o == k).count();
+                        inst.model
+                            .get_real_output_derivative_run(r, k as u32, &mut out[i..i + n])
+                            .map_err(model_err)?;
+                        i += n;
+                    }
+                    _ => {
+                        derivative_variable(inst, r, Causality::Output, k)?;
+                        if k as u32 > M::MAX_OUTPUT_DERIVATIVE_ORDER {
+                            return Err(format!(
+                                "order {k} of value reference {r}: beyond maxOutputDerivativeOrder = {}",
+                                M::MAX_OUTPUT_DERIVATIVE_ORDER
+                            ));
+                        }
+                        out[i] = inst
+                            .model
+                            .get_real_output_derivative(r, k as u32)
+                            .map_err(model_err)?;
+                        i += 1;
+                    }
                 }
-                *o = inst
-                    .model
-                    .get_real_output_derivative(r, k as u32)
-                    .map_err(model_err)?;
             }
             Ok(fmi2OK)
         },

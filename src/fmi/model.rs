@@ -220,6 +220,57 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
         )))
     }
 
+    /// [`FmuModel::get_real`] of the consecutive value references `first..first + out.len()`
+    /// into `out`. The layer calls it for a run of consecutive references of one class in an
+    /// fmi2GetReal call (a master reading a block of outputs), each checked to be a Real
+    /// variable, so that a model keeping such a block together copies it instead of decoding
+    /// each reference. The default reads them one by one; an override must give exactly what
+    /// `get_real` gives, and the same first error.
+    fn get_real_run(&self, first: u32, out: &mut [f64]) -> Result<(), ModelError> {
+        for (vr, o) in (first..).zip(out.iter_mut()) {
+            *o = self.get_real(vr)?;
+        }
+        Ok(())
+    }
+
+    /// [`FmuModel::set_real`] of `values` to the consecutive value references from `first`,
+    /// which the layer checked to be settable Real variables of one class, with finite values
+    /// (see [`FmuModel::get_real_run`]). The default writes them one by one, in order.
+    fn set_real_run(&mut self, first: u32, values: &[f64]) -> Result<(), ModelError> {
+        for (vr, &x) in (first..).zip(values) {
+            self.set_real(vr, x)?;
+        }
+        Ok(())
+    }
+
+    /// [`FmuModel::set_real_input_derivative`] of one `order` for the consecutive Real inputs
+    /// from `first` (checked by the layer), in order. The default sets them one by one.
+    fn set_real_input_derivative_run(
+        &mut self,
+        first: u32,
+        order: u32,
+        values: &[f64],
+    ) -> Result<(), ModelError> {
+        for (vr, &x) in (first..).zip(values) {
+            self.set_real_input_derivative(vr, order, x)?;
+        }
+        Ok(())
+    }
+
+    /// [`FmuModel::get_real_output_derivative`] of one `order` for the consecutive Real outputs
+    /// from `first` (checked by the layer). The default reads them one by one.
+    fn get_real_output_derivative_run(
+        &self,
+        first: u32,
+        order: u32,
+        out: &mut [f64],
+    ) -> Result<(), ModelError> {
+        for (vr, o) in (first..).zip(out.iter_mut()) {
+            *o = self.get_real_output_derivative(vr, order)?;
+        }
+        Ok(())
+    }
+
     /// Initialization Mode (FMI 2.0.5 section 4.2.4 lets a master read the InitialUnknowns
     /// there): bring the outputs up to date with the parameters and the inputs set so far, so that
     /// every output reads what it will read right after `fmi2ExitInitializationMode` (the state

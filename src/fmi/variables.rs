@@ -487,6 +487,9 @@ const DENSE_VR_LIMIT: u32 = 4096;
 #[derive(Clone, Debug)]
 pub(crate) struct Lookup {
     dense: Vec<Entry>,
+    /// `runs[vr]`: how many consecutive references from `vr` (itself included) are variables of
+    /// exactly its class (0 where `dense` has no variable), for [`Lookup::run`].
+    runs: Vec<u32>,
     sparse: HashMap<u32, Entry>,
 }
 
@@ -530,7 +533,42 @@ impl Lookup {
                 }
             }
         }
-        Self { dense, sparse }
+        let mut runs = vec![0u32; dense.len()];
+        for i in (0..dense.len()).rev() {
+            if dense[i].index == usize::MAX {
+                continue;
+            }
+            runs[i] = match (dense.get(i + 1), runs.get(i + 1)) {
+                (Some(next), Some(&after)) if after > 0 && next.class == dense[i].class => {
+                    after + 1
+                }
+                _ => 1,
+            };
+        }
+        Self {
+            dense,
+            runs,
+            sparse,
+        }
+    }
+
+    /// The run at the start of `vrs`: the class of the variable `vrs[0]` and how many of the
+    /// first references of `vrs` are `vrs[0], vrs[0] + 1, ...`, all variables of that same class
+    /// (at least 1). None when `vrs` is empty or `vrs[0]` is not in the dense table (unknown, or a
+    /// large reference such as the layer's own parameter: looked up one by one).
+    #[inline]
+    pub fn run(&self, vrs: &[u32]) -> Option<(VariableClass, usize)> {
+        let first = *vrs.first()?;
+        let entry = self.dense.get(first as usize)?;
+        if entry.index == usize::MAX {
+            return None;
+        }
+        let longest = (self.runs[first as usize] as usize).min(vrs.len());
+        let mut n = 1;
+        while n < longest && vrs[n] == first + n as u32 {
+            n += 1;
+        }
+        Some((entry.class, n))
     }
 
     /// Position in the table of the variable with value reference `vr`.
@@ -572,5 +610,41 @@ mod lookup_tests {
             assert_eq!(l.find(vr), None, "{vr}");
         }
         assert_eq!(l.dense.len(), 4096);
+    }
+
+    #[test]
+    fn a_run_is_consecutive_references_of_one_class_and_stops_at_any_change() {
+        let output = |vr: u32| ResolvedVariable {
+            var: Variable::output(&format!("y{vr}"), vr),
+            start: None,
+        };
+        // inputs 0..=3, outputs 4..=5, a gap at 6, an input at 7, a sparse input at 5000
+        let vars: Vec<_> = [
+            resolved(0),
+            resolved(1),
+            resolved(2),
+            resolved(3),
+            output(4),
+            output(5),
+            resolved(7),
+            resolved(5000),
+        ]
+        .into();
+        let l = Lookup::new(&vars);
+        let n = |vrs: &[u32]| l.run(vrs).map(|(_, n)| n);
+        assert_eq!(
+            n(&[0, 1, 2, 3, 4, 5]),
+            Some(4),
+            "stops where the class changes"
+        );
+        assert_eq!(n(&[4, 5, 6, 7]), Some(2), "stops at a gap");
+        assert_eq!(n(&[1, 2, 2, 3]), Some(2), "stops at a repeat");
+        assert_eq!(n(&[2, 1]), Some(1), "descending is no run");
+        assert_eq!(n(&[1, 2]), Some(2), "stops at the end of the request");
+        assert_eq!(n(&[7, 8]), Some(1));
+        assert_eq!(n(&[6, 7]), None, "unknown first reference");
+        assert_eq!(n(&[5000, 5001]), None, "sparse references go one by one");
+        assert_eq!(n(&[]), None);
+        assert_eq!(l.run(&[4, 5]).unwrap().0, vars[4].var.class);
     }
 }

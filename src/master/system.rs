@@ -1479,7 +1479,9 @@ struct LeaderOutputs {
     /// Inputs fed by followers with derivatives: (input vr, index into `feeds`, index into that
     /// feed's `output_vrs`, the scale of the connection's unit conversion if any).
     fed: Vec<(u32, usize, usize, Option<f64>)>,
-    /// fmi2SetRealInputDerivatives arguments for `fed` (orders 1..=the feed's order each).
+    /// fmi2SetRealInputDerivatives arguments for `fed` (orders 1..=the feed's order each,
+    /// order-major up to `fed_top`, the highest of them).
+    fed_top: usize,
     fed_vrs: Vec<u32>,
     fed_orders: Vec<i32>,
     fed_values: Vec<f64>,
@@ -1676,10 +1678,20 @@ impl Interpolation {
             feed.derivatives = vec![0.0; feed.request_vrs.len()];
         }
         for leader in &mut this.leaders {
-            for &(vr, feed, _, _) in &leader.fed {
-                for k in 1..=this.feeds[feed].order {
-                    leader.fed_vrs.push(vr);
-                    leader.fed_orders.push(k as i32);
+            // Order-major, as every derivative request: the inputs of one order in a row, so a
+            // block of consecutive references stays one run for the FMU.
+            leader.fed_top = leader
+                .fed
+                .iter()
+                .map(|&(_, feed, _, _)| this.feeds[feed].order)
+                .max()
+                .unwrap_or(0);
+            for k in 1..=leader.fed_top {
+                for &(vr, feed, _, _) in &leader.fed {
+                    if k <= this.feeds[feed].order {
+                        leader.fed_vrs.push(vr);
+                        leader.fed_orders.push(k as i32);
+                    }
                 }
             }
             leader.fed_values = vec![0.0; leader.fed_vrs.len()];
@@ -1845,11 +1857,13 @@ impl Simulation {
             }
             let started = self.clock();
             let mut j = 0;
-            for &(_, f, output, scale) in &leader.fed {
-                let feed = &ip.feeds[f];
-                let width = feed.output_vrs.len();
-                for k in 0..feed.order {
-                    let derivative = feed.derivatives[k * width + output];
+            for k in 0..leader.fed_top {
+                for &(_, f, output, scale) in &leader.fed {
+                    let feed = &ip.feeds[f];
+                    if k >= feed.order {
+                        continue;
+                    }
+                    let derivative = feed.derivatives[k * feed.output_vrs.len() + output];
                     // A unit conversion scales the derivatives (its offset drops out).
                     leader.fed_values[j] = scale.map_or(derivative, |s| s * derivative);
                     j += 1;

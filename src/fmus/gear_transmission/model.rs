@@ -70,6 +70,10 @@ enum Stage {
     Running(Box<DriveSimulation<TvmsTable>>),
 }
 
+/// The inputs are the value references `0..INPUTS`, in the order of [`DriveInputs::to_array`]
+/// (checked by a test).
+const INPUTS: usize = 11;
+
 /// The GearTransmission model: parameters, inputs and the drive simulation.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct GearTransmission {
@@ -144,12 +148,23 @@ impl GearTransmission {
 
     /// Output `vr`: computed once per state and inputs (a master reads them one by one).
     fn output(&self, vr: u32) -> f64 {
-        let all = self.outputs.get().unwrap_or_else(|| {
+        self.all_outputs()[(vr - VR_GEAR_FORCE_X) as usize]
+    }
+
+    /// The ten outputs, computed once per state and inputs.
+    fn all_outputs(&self) -> [f64; 10] {
+        self.outputs.get().unwrap_or_else(|| {
             let all = self.compute_outputs();
             self.outputs.set(Some(all));
             all
-        });
-        all[(vr - VR_GEAR_FORCE_X) as usize]
+        })
+    }
+
+    /// Where in the ten outputs the `n` consecutive value references from `first` start, if
+    /// they are all outputs.
+    fn output_run(first: u32, n: usize) -> Option<usize> {
+        let at = first.checked_sub(VR_GEAR_FORCE_X)? as usize;
+        (at + n <= 10).then_some(at)
     }
 
     fn input_field(inputs: &mut DriveInputs, vr: u32) -> Option<&mut f64> {
@@ -235,6 +250,7 @@ impl GearTransmission {
     }
 
     /// fmi2SetRealInputDerivatives: derivative `order` (1 or 2) of input `vr` for the next step.
+    #[inline]
     fn set_input_rate(&mut self, vr: u32, order: u32, value: f64) -> Result<(), ModelError> {
         let i = vr as usize;
         if i >= self.rates.d.len() {
@@ -287,6 +303,52 @@ impl FmuModel for GearTransmission {
 
     fn get_real_output_derivative(&self, vr: u32, order: u32) -> Result<f64, ModelError> {
         self.output_derivative(vr, order)
+    }
+
+    fn set_real_input_derivative_run(
+        &mut self,
+        first: u32,
+        order: u32,
+        values: &[f64],
+    ) -> Result<(), ModelError> {
+        for (vr, &x) in (first..).zip(values) {
+            self.set_input_rate(vr, order, x)?;
+        }
+        Ok(())
+    }
+
+    fn get_real_run(&self, first: u32, out: &mut [f64]) -> Result<(), ModelError> {
+        let (at, n) = (first as usize, out.len());
+        if let Some(outputs) = Self::output_run(first, n) {
+            // The ten outputs, computed once per state and inputs.
+            out.copy_from_slice(&self.all_outputs()[outputs..outputs + n]);
+        } else if at + n <= INPUTS {
+            out.copy_from_slice(&self.inputs.to_array()[at..at + n]);
+        } else {
+            for (vr, o) in (first..).zip(out.iter_mut()) {
+                *o = self.get_real(vr)?;
+            }
+        }
+        Ok(())
+    }
+
+    fn set_real_run(&mut self, first: u32, values: &[f64]) -> Result<(), ModelError> {
+        let (at, n) = (first as usize, values.len());
+        if at + n > INPUTS {
+            for (vr, &x) in (first..).zip(values) {
+                self.set_real(vr, x)?;
+            }
+            return Ok(());
+        }
+        // As `set_real` input by input: the set values and the current inputs take them.
+        self.outputs.set(None);
+        let mut inputs = self.inputs.to_array();
+        inputs[at..at + n].copy_from_slice(values);
+        self.inputs = DriveInputs::from_array(inputs);
+        let mut current = self.current.to_array();
+        current[at..at + n].copy_from_slice(values);
+        self.current = DriveInputs::from_array(current);
+        Ok(())
     }
 
     const MODEL_IDENTIFIER: &'static str = "GearTransmission";
@@ -498,6 +560,67 @@ mod tests {
         m.set_integer(VR_POINTS_PER_MESH, 64).unwrap();
         m.set_integer(VR_SLICES, 4).unwrap();
         m
+    }
+
+    #[test]
+    fn runs_of_references_read_and_write_what_each_reference_does() {
+        let mut m = small();
+        m.exit_initialization_mode(&mut NullLog).unwrap();
+        let reals: Vec<u32> = GearTransmission::variables()
+            .iter()
+            .filter(|v| v.class.var_type == VarType::Real)
+            .map(|v| v.vr)
+            .collect();
+        // the inputs are 0..INPUTS in the order of DriveInputs::to_array
+        for vr in 0..INPUTS as u32 {
+            assert!(reals.contains(&vr), "input {vr}");
+            let mut x = m.clone();
+            x.set_real(vr, 1234.5).unwrap();
+            assert_eq!(x.inputs.to_array()[vr as usize], 1234.5, "input {vr}");
+        }
+        let values: Vec<f64> = (0..INPUTS).map(|i| 0.01 * (i as f64 + 1.0)).collect();
+        m.set_real_run(0, &values).unwrap();
+        m.do_step(0.0, 1e-4, &mut NullLog).unwrap();
+        for first in 0..INPUTS as u32 {
+            for n in 1..=INPUTS - first as usize {
+                let new: Vec<f64> = (0..n).map(|i| 0.02 * (first as f64 + i as f64)).collect();
+                let (mut run, mut each) = (m.clone(), m.clone());
+                run.set_real_run(first, &new).unwrap();
+                for (vr, &x) in (first..).zip(&new) {
+                    each.set_real(vr, x).unwrap();
+                }
+                assert_eq!(run.inputs, each.inputs, "inputs {first}..+{n}");
+                assert_eq!(run.current, each.current, "current {first}..+{n}");
+                for order in 1..=2 {
+                    let (mut run, mut each) = (m.clone(), m.clone());
+                    run.set_real_input_derivative_run(first, order, &new)
+                        .unwrap();
+                    for (vr, &x) in (first..).zip(&new) {
+                        each.set_real_input_derivative(vr, order, x).unwrap();
+                    }
+                    assert_eq!(run.rates, each.rates, "order {order} of {first}..+{n}");
+                }
+            }
+        }
+        // every run of consecutive Real references reads what each of them reads
+        for (i, &first) in reals.iter().enumerate() {
+            let longest = reals[i..]
+                .iter()
+                .enumerate()
+                .take_while(|&(j, &vr)| vr == first + j as u32)
+                .count();
+            for n in 1..=longest {
+                let mut got = vec![0.0; n];
+                m.get_real_run(first, &mut got).unwrap();
+                let each: Vec<f64> = (first..first + n as u32)
+                    .map(|vr| m.get_real(vr).unwrap())
+                    .collect();
+                assert_eq!(got, each, "{first}..+{n}");
+            }
+        }
+        let mut outputs = [0.0; 10];
+        m.get_real_run(VR_GEAR_FORCE_X, &mut outputs).unwrap();
+        assert!(outputs.iter().any(|&x| x != 0.0), "{outputs:?}");
     }
 
     #[test]

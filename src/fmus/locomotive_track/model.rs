@@ -439,6 +439,32 @@ impl Run {
         }
     }
 
+    /// Drive `k`'s connector outputs (`drive_vr(k) + 10..=+20`: the torque command, then the
+    /// ten motions) in value-reference order, for `order` 0 (their values, as
+    /// [`Run::output`]) or 1 and 2 (their derivatives, as [`Run::output_derivative`]: 0 for the
+    /// command, held over each internal step).
+    fn connector_block(&self, k: usize, order: usize) -> [f64; CONNECTOR_OUTPUTS] {
+        let mut block = self.drive_image(k, order).to_array();
+        block[0] = if order == 0 {
+            self.saved.pending_torque_nm
+        } else {
+            0.0
+        };
+        block
+    }
+
+    /// The drive and the place in its connector block of the `n` consecutive value references
+    /// from `first`, if they all lie in one drive's connector outputs.
+    fn connector_run(first: u32, n: usize) -> Option<(usize, usize)> {
+        let k = (first / 100).checked_sub(1)? as usize;
+        if k >= AXLES {
+            return None;
+        }
+        let local = (first - drive_vr(k)) as usize;
+        (local >= CONNECTOR_FIRST && local + n <= CONNECTOR_FIRST + CONNECTOR_OUTPUTS)
+            .then_some((k, local - CONNECTOR_FIRST))
+    }
+
     /// Every drive's inputs (see [`Run::drive_image`]).
     fn compute_images(&self) -> [DriveInputs; AXLES] {
         let z = &self.saved.zhai;
@@ -603,6 +629,17 @@ impl LocomotiveTrack {
         (k < AXLES && (local as usize) < LOAD_INPUTS).then_some(k * LOAD_INPUTS + local as usize)
     }
 
+    /// The drive and the place among its load inputs of the `n` consecutive value references
+    /// from `first`, if they all are load inputs of one drive.
+    fn load_run(first: u32, n: usize) -> Option<(usize, usize)> {
+        let k = (first / 100).checked_sub(1)? as usize;
+        if k >= AXLES {
+            return None;
+        }
+        let at = (first - drive_vr(k)) as usize;
+        (at + n <= LOAD_INPUTS).then_some((k, at))
+    }
+
     /// Drive of the air-gap torque input `vr`, if it is one.
     fn airgap_drive(vr: u32) -> Option<usize> {
         let k = (vr / 100).checked_sub(1)? as usize;
@@ -674,6 +711,31 @@ impl LocomotiveTrack {
 
 /// Drive-load inputs per drive (gear force x/z, gear torque, pinion force x/z).
 const LOAD_INPUTS: usize = 5;
+/// Connector outputs per drive (torque command and ten motions, at `drive_vr(k) + 10..=+20`:
+/// a GearTransmission's eleven inputs in their order).
+const CONNECTOR_OUTPUTS: usize = 11;
+/// Offset of the first connector output from `drive_vr(k)`.
+const CONNECTOR_FIRST: usize = 10;
+
+/// The five load inputs of `loads` in value-reference order (as [`input_field`]).
+fn load_array(loads: &DriveLoads) -> [f64; LOAD_INPUTS] {
+    [
+        loads.gear_force_x_n,
+        loads.gear_force_z_n,
+        loads.gear_torque_nm,
+        loads.pinion_force_x_n,
+        loads.pinion_force_z_n,
+    ]
+}
+
+/// Sets the five load inputs of `loads` from [`load_array`]'s order (the motor torque kept).
+fn set_load_array(loads: &mut DriveLoads, x: [f64; LOAD_INPUTS]) {
+    loads.gear_force_x_n = x[0];
+    loads.gear_force_z_n = x[1];
+    loads.gear_torque_nm = x[2];
+    loads.pinion_force_x_n = x[3];
+    loads.pinion_force_z_n = x[4];
+}
 
 /// `loads` (motor torques kept) = the inputs `inputs` at the communication point followed `tau`
 /// seconds along their Taylor polynomials.
@@ -709,6 +771,86 @@ impl FmuModel for LocomotiveTrack {
 
     fn real_inputs_set(&mut self) -> Result<(), ModelError> {
         self.refresh_after_inputs()
+    }
+
+    fn get_real_run(&self, first: u32, out: &mut [f64]) -> Result<(), ModelError> {
+        // A drive's connector outputs, read every step as one run: copied from its image.
+        if let Some(run) = &self.run
+            && let Some((k, at)) = Run::connector_run(first, out.len())
+        {
+            out.copy_from_slice(&run.connector_block(k, 0)[at..at + out.len()]);
+            return Ok(());
+        }
+        for (vr, o) in (first..).zip(out.iter_mut()) {
+            *o = self.get_real(vr)?;
+        }
+        Ok(())
+    }
+
+    fn set_real_run(&mut self, first: u32, values: &[f64]) -> Result<(), ModelError> {
+        // A drive's five load inputs, set every step as one run.
+        if let Some((k, at)) = Self::load_run(first, values.len()) {
+            // As `set_real` input by input: a value equal to the held one (0.0 and -0.0
+            // included) leaves it, and the accelerations, as they are.
+            let mut loads = load_array(&self.inputs[k]);
+            let mut changed = false;
+            for (held, &x) in loads[at..].iter_mut().zip(values) {
+                if *held != x {
+                    *held = x;
+                    changed = true;
+                }
+            }
+            if changed {
+                set_load_array(&mut self.inputs[k], loads);
+                if let Some(run) = &mut self.run {
+                    run.saved.inputs_changed = true;
+                }
+            }
+            return Ok(());
+        }
+        for (vr, &x) in (first..).zip(values) {
+            self.set_real(vr, x)?;
+        }
+        Ok(())
+    }
+
+    fn set_real_input_derivative_run(
+        &mut self,
+        first: u32,
+        order: u32,
+        values: &[f64],
+    ) -> Result<(), ModelError> {
+        if let Some((k, at)) = Self::load_run(first, values.len()) {
+            for ((vr, slot), &x) in (first..).zip(k * LOAD_INPUTS + at..).zip(values) {
+                self.input_derivatives
+                    .set(slot, order as usize, x)
+                    .map_err(|e| ModelError::Failed(format!("input {vr}: {e}")))?;
+            }
+            return Ok(());
+        }
+        for (vr, &x) in (first..).zip(values) {
+            self.set_load_derivative(vr, order, x)?;
+        }
+        Ok(())
+    }
+
+    fn get_real_output_derivative_run(
+        &self,
+        first: u32,
+        order: u32,
+        out: &mut [f64],
+    ) -> Result<(), ModelError> {
+        if let Some(run) = &self.run
+            && (1..=2).contains(&order)
+            && let Some((k, at)) = Run::connector_run(first, out.len())
+        {
+            out.copy_from_slice(&run.connector_block(k, order as usize)[at..at + out.len()]);
+            return Ok(());
+        }
+        for (vr, o) in (first..).zip(out.iter_mut()) {
+            *o = self.output_derivative(vr, order)?;
+        }
+        Ok(())
     }
 
     fn real_outputs_finite(&self) -> Option<bool> {
@@ -905,6 +1047,87 @@ mod finite_output_tests {
         m.exit_initialization_mode(&mut NullLog).unwrap();
         m.do_step(0.0, 1e-4, &mut NullLog).unwrap();
         m
+    }
+
+    #[test]
+    fn runs_of_outputs_read_what_each_output_reads() {
+        let mut m = stepped();
+        m.do_step(1e-4, 1e-4, &mut NullLog).unwrap();
+        let real = |v: &Variable| v.class.var_type == VarType::Real;
+        let vrs: Vec<u32> = LocomotiveTrack::variables()
+            .iter()
+            .filter(|v| real(v) && v.vr >= FIRST_BLOCK_VR)
+            .map(|v| v.vr)
+            .collect();
+        let mut runs = 0;
+        for (i, &first) in vrs.iter().enumerate() {
+            // every run of consecutive references from `first`, up to 12 long
+            let n_max = vrs[i..]
+                .iter()
+                .enumerate()
+                .take_while(|&(j, &vr)| vr == first + j as u32)
+                .count()
+                .min(12);
+            for n in 1..=n_max {
+                let mut got = vec![0.0; n];
+                m.get_real_run(first, &mut got).unwrap();
+                let each: Vec<f64> = (first..first + n as u32)
+                    .map(|vr| m.get_real(vr).unwrap())
+                    .collect();
+                assert_eq!(got, each, "values of {first}..+{n}");
+                for order in 1..=2 {
+                    let each: Result<Vec<f64>, _> = (first..first + n as u32)
+                        .map(|vr| m.get_real_output_derivative(vr, order))
+                        .collect();
+                    let mut got = vec![0.0; n];
+                    let run = m.get_real_output_derivative_run(first, order, &mut got);
+                    match each {
+                        Ok(each) => assert_eq!(got, each, "order {order} of {first}..+{n}"),
+                        Err(e) => assert_eq!(run.unwrap_err().to_string(), e.to_string()),
+                    }
+                }
+                runs += 1;
+            }
+        }
+        // the four connector blocks of eleven at least
+        assert!(runs > 4 * 66, "{runs} runs");
+        // runs of load inputs: the same inputs, derivatives and refresh flag as one by one
+        for k in 0..AXLES {
+            for at in 0..LOAD_INPUTS {
+                for n in 1..=LOAD_INPUTS - at {
+                    let first = drive_vr(k) + at as u32;
+                    // one value unchanged (-0.0 over 0.0 counts as unchanged), the rest new
+                    let new: Vec<f64> = (0..n)
+                        .map(|i| if i == 0 { -0.0 } else { 1e3 * (i + k) as f64 })
+                        .collect();
+                    let (mut run, mut each) = (stepped(), stepped());
+                    run.set_real_run(first, &new).unwrap();
+                    for (vr, &x) in (first..).zip(&new) {
+                        each.set_real(vr, x).unwrap();
+                    }
+                    for vr in drive_vr(k)..drive_vr(k) + LOAD_INPUTS as u32 {
+                        let (a, b) = (run.get_real(vr).unwrap(), each.get_real(vr).unwrap());
+                        assert_eq!(a.to_bits(), b.to_bits(), "input {vr} after {first}..+{n}");
+                    }
+                    let flag = |m: &LocomotiveTrack| m.run.as_ref().unwrap().saved.inputs_changed;
+                    assert_eq!(flag(&run), flag(&each), "{first}..+{n}");
+                    for order in 1..=3 {
+                        let (mut run, mut each) = (stepped(), stepped());
+                        run.set_real_input_derivative_run(first, order, &new)
+                            .unwrap();
+                        for (vr, &x) in (first..).zip(&new) {
+                            each.set_real_input_derivative(vr, order, x).unwrap();
+                        }
+                        assert_eq!(run.input_derivatives, each.input_derivatives);
+                    }
+                }
+            }
+        }
+        // and their values are not all zero (a run that copied nothing would pass above)
+        let mut block = [0.0; CONNECTOR_OUTPUTS];
+        m.get_real_output_derivative_run(drive_vr(0) + 10, 1, &mut block)
+            .unwrap();
+        assert!(block.iter().any(|&x| x != 0.0), "{block:?}");
     }
 
     #[test]
