@@ -219,30 +219,47 @@ impl SubstepHistory {
     /// step (all points when there are at most `max_degree + 1`); 0 when `order > d` or before
     /// any step.
     pub(crate) fn derivative(&self, column: usize, order: usize, max_degree: usize) -> f64 {
+        let mut out = [0.0];
+        self.derivative_run(column, order, max_degree, &mut out);
+        out[0]
+    }
+
+    /// [`SubstepHistory::derivative`] of `order` for the columns `first..first + out.len()`
+    /// into `out`, with one look at the cache for all of them (a master asks an order of a
+    /// block of outputs in one call).
+    pub(crate) fn derivative_run(
+        &self,
+        first: usize,
+        order: usize,
+        max_degree: usize,
+        out: &mut [f64],
+    ) {
         let points = self.times.len();
-        if points < 2 || order == 0 {
-            return 0.0;
+        let degree = points.saturating_sub(1).min(max_degree);
+        if points < 2 || order == 0 || order > degree {
+            out.fill(0.0);
+            return;
         }
-        let degree = (points - 1).min(max_degree);
-        if order > degree {
-            return 0.0;
-        }
-        let mut cache = self.polynomials.borrow_mut();
+        let mut guard = self.polynomials.borrow_mut();
+        let cache = &mut *guard;
         if cache.max_degree != max_degree {
             cache.max_degree = max_degree;
             cache.computed.fill(false);
             cache.nodes = None;
         }
-        if cache.computed.len() <= column {
-            cache.computed.resize(column + 1, false);
-            cache.derivatives.resize(column + 1, [0.0; MAX_NODES]);
+        let end = first + out.len();
+        if cache.computed.len() < end {
+            cache.computed.resize(end, false);
+            cache.derivatives.resize(end, [0.0; MAX_NODES]);
         }
-        if !cache.computed[column] {
-            let nodes = cache.nodes.get_or_insert_with(|| self.nodes(degree));
-            cache.derivatives[column] = self.column_derivatives(nodes, column);
-            cache.computed[column] = true;
+        let nodes = cache.nodes.get_or_insert_with(|| self.nodes(degree));
+        for (column, o) in (first..end).zip(out.iter_mut()) {
+            if !cache.computed[column] {
+                cache.derivatives[column] = self.column_derivatives(nodes, column);
+                cache.computed[column] = true;
+            }
+            *o = cache.derivatives[column][order];
         }
-        cache.derivatives[column][order]
     }
 
     /// The nodes of the polynomial of `degree` (>= 1) through the recorded points.
@@ -450,6 +467,41 @@ mod tests {
                 k + 1
             );
         }
+    }
+
+    #[test]
+    fn a_run_of_columns_gives_each_columns_derivatives() {
+        // Three columns of different polynomials over five sub-steps; a run asked first (cold
+        // cache), in pieces and past the degree gives what the columns asked one by one give.
+        let ts: Vec<f64> = (0..5).map(|i| 1.0 + i as f64 * 2e-5).collect();
+        let row = |t: f64| {
+            let s = (t - 1.0) / 8e-5;
+            [s * s, 1.0 - 3.0 * s + s * s * s, 2.0 * s * s * s * s]
+        };
+        let mut h = SubstepHistory::default();
+        h.start(ts[0], &row(ts[0]));
+        for &t in &ts[1..] {
+            h.push(t, &row(t));
+        }
+        let fresh = h.clone();
+        for order in 0..=6 {
+            let each: Vec<u64> = (0..3)
+                .map(|c| fresh.clone().derivative(c, order, 8).to_bits())
+                .collect();
+            let mut run = [0.0; 3];
+            h.clone().derivative_run(0, order, 8, &mut run);
+            assert_eq!(run.map(f64::to_bits).to_vec(), each, "order {order}");
+            let mut tail = [0.0; 2];
+            h.derivative_run(1, order, 8, &mut tail);
+            assert_eq!(tail.map(f64::to_bits).to_vec(), each[1..], "order {order}");
+        }
+        // not all zero: the second derivative of s^2 over (8e-5 s)^2
+        let mut second = [0.0; 3];
+        h.derivative_run(0, 2, 8, &mut second);
+        assert!(
+            (second[0] - 2.0 / 6.4e-9).abs() < 1e-6 * second[0],
+            "{second:?}"
+        );
     }
 
     #[test]

@@ -1524,6 +1524,8 @@ struct Interpolation {
     taylor: Vec<f64>,
     /// Scratch: the same about t_n.
     shifted: Vec<f64>,
+    /// Scratch: the weights of [`shift_taylor`] for the step.
+    weights: Vec<f64>,
 }
 
 impl Interpolation {
@@ -1710,21 +1712,31 @@ impl Interpolation {
         }
         this.taylor = vec![0.0; widest + 1];
         this.shifted = vec![0.0; widest + 1];
+        this.weights = vec![0.0; widest + 1];
         Ok(this)
     }
 }
 
+/// The weights `w[m] = (-h)^m / m!` of [`shift_taylor`] for `m` in `0..w.len()`, built as the
+/// running product `w[m] = w[m - 1] (-h / m)`: once per communication step for every input.
+pub(crate) fn shift_weights(h: f64, w: &mut [f64]) {
+    let mut factor = 1.0;
+    for (m, wm) in w.iter_mut().enumerate() {
+        if m > 0 {
+            factor *= -h / m as f64;
+        }
+        *wm = factor;
+    }
+}
+
 /// `p^(j)(t - h)` for `j` in `0..out.len()` from the Taylor coefficients `c[k] = p^(k)(t)`, exact
-/// for a polynomial of degree < `c.len()`: `p^(j)(t - h) = sum_{k >= j} c[k] (-h)^(k-j) / (k-j)!`.
-pub(crate) fn shift_taylor(c: &[f64], h: f64, out: &mut [f64]) {
+/// for a polynomial of degree < `c.len()`: `p^(j)(t - h) = sum_{k >= j} c[k] (-h)^(k-j) / (k-j)!`,
+/// with the weights `w` of [`shift_weights`] (at least `c.len()` of them).
+pub(crate) fn shift_taylor(c: &[f64], w: &[f64], out: &mut [f64]) {
     for (j, o) in out.iter_mut().enumerate() {
         let mut sum = 0.0;
-        let mut factor = 1.0; // (-h)^(k-j) / (k-j)!
-        for (m, ck) in c.iter().skip(j).enumerate() {
-            if m > 0 {
-                factor *= -h / m as f64;
-            }
-            sum += ck * factor;
+        for (ck, wm) in c.iter().skip(j).zip(w) {
+            sum += ck * wm;
         }
         *o = sum;
     }
@@ -1777,9 +1789,12 @@ impl Simulation {
                 followers,
                 taylor,
                 shifted,
+                weights,
                 ..
             } = &mut *ip;
             let follower = &mut followers[f];
+            let weights = &mut weights[..=follower.order];
+            shift_weights(h, weights);
             let n = follower.inputs.len();
             for (x_index, x) in follower.inputs.iter().enumerate() {
                 let leader = &leaders[x.leader];
@@ -1794,7 +1809,7 @@ impl Simulation {
                     continue;
                 }
                 let shifted = &mut shifted[..=follower.order];
-                shift_taylor(c, h, shifted);
+                shift_taylor(c, weights, shifted);
                 for (k, value) in shifted.iter().enumerate().skip(1) {
                     follower.derivatives[(k - 1) * n + x_index] =
                         x.conversion.map_or(*value, |c| c.scale * value);
@@ -1884,6 +1899,38 @@ impl Simulation {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_shifted_taylor_coefficients_are_the_polynomials_derivatives_a_step_earlier() {
+        // p(t) = 3 - 2 t + 5 t^2 - t^3 + 0.5 t^4 about t = 0; its derivatives at t and t - h.
+        let p = |t: f64, j: usize| -> f64 {
+            let c = [3.0, -2.0, 5.0, -1.0, 0.5];
+            let mut sum = 0.0;
+            for (k, ck) in c.iter().enumerate().skip(j) {
+                // d^j/dt^j t^k = k! / (k - j)! t^(k - j)
+                let falling: f64 = ((k - j + 1)..=k).map(|i| i as f64).product();
+                sum += ck * falling * t.powi((k - j) as i32);
+            }
+            sum
+        };
+        let (t, h) = (0.7, 0.25);
+        let c: Vec<f64> = (0..5).map(|j| p(t, j)).collect();
+        let mut w = [0.0; 5];
+        shift_weights(h, &mut w);
+        let mut out = [0.0; 5];
+        shift_taylor(&c, &w, &mut out);
+        for (j, got) in out.iter().enumerate() {
+            let want = p(t - h, j);
+            assert!(
+                (got - want).abs() < 1e-12 * want.abs().max(1.0),
+                "order {j}: {got} {want}"
+            );
+        }
+        // fewer outputs than coefficients: the low orders only
+        let mut low = [0.0; 2];
+        shift_taylor(&c, &w, &mut low);
+        assert_eq!(low, [out[0], out[1]]);
+    }
 
     #[test]
     fn communication_points_cover_the_interval() {

@@ -305,6 +305,27 @@ impl FmuModel for GearTransmission {
         self.output_derivative(vr, order)
     }
 
+    fn get_real_output_derivative_run(
+        &self,
+        first: u32,
+        order: u32,
+        out: &mut [f64],
+    ) -> Result<(), ModelError> {
+        match Self::output_run(first, out.len()) {
+            Some(column) => {
+                let top = Self::OUTPUT_DERIVATIVE_ORDER as usize;
+                self.history
+                    .derivative_run(column, order as usize, top, out);
+            }
+            None => {
+                for (vr, o) in (first..).zip(out.iter_mut()) {
+                    *o = self.output_derivative(vr, order)?;
+                }
+            }
+        }
+        Ok(())
+    }
+
     fn set_real_input_derivative_run(
         &mut self,
         first: u32,
