@@ -7,6 +7,8 @@
 //! single DOF `theta_p` is integrated with Zhai's method ([`crate::integrate::Zhai`]) in sub-steps
 //! of at most the internal step, so that the FMU lands exactly on `t + h`.
 
+use std::cell::Cell;
+
 use serde::{Deserialize, Serialize};
 
 use super::mesh::MeshState;
@@ -25,14 +27,28 @@ struct PinionEquation<K> {
     /// Derivatives of the inputs at the last communication point, if the master gave any.
     #[serde(default)]
     rates: InputRates,
+    /// The last mesh computed, with the time and pinion state it is of (their bits): the
+    /// acceleration at the end of a sub-step and the output recorded there are the same mesh.
+    /// Forgotten with the inputs; not part of the state (a restored copy computes it again, to
+    /// the same bits).
+    #[serde(skip)]
+    last: Cell<Option<([u64; 3], MeshState)>>,
 }
 
 impl<K: MeshStiffness> PinionEquation<K> {
     fn mesh_at(&self, t: f64, theta_p: f64, omega_p: f64) -> MeshState {
+        let key = [t.to_bits(), theta_p.to_bits(), omega_p.to_bits()];
+        if let Some((at, mesh)) = self.last.get()
+            && at == key
+        {
+            return mesh;
+        }
         let inputs = self
             .inputs
             .extrapolated_with(&self.rates, t - self.inputs_time_s);
-        self.unit.mesh(theta_p, omega_p, &inputs)
+        let mesh = self.unit.mesh(theta_p, omega_p, &inputs);
+        self.last.set(Some((key, mesh)));
+        mesh
     }
 }
 
@@ -113,6 +129,7 @@ impl<K: MeshStiffness> DriveSimulation<K> {
             inputs,
             inputs_time_s: t0,
             rates: InputRates::default(),
+            last: Cell::new(None),
         };
         let integrator = Zhai::new(&mut equation, max_step_s, t0, &[theta0], &[omega0])?;
         Ok(Self {
@@ -165,6 +182,7 @@ impl<K: MeshStiffness> DriveSimulation<K> {
         self.equation.rates = rates;
         self.equation.inputs = inputs;
         self.equation.inputs_time_s = self.time_s();
+        self.equation.last.set(None);
         self.integrator.refresh_accelerations(&mut self.equation)?;
         Ok(())
     }
@@ -220,6 +238,37 @@ mod tests {
         let rb1 = 0.5 * 0.010 * 23.0 * a.cos();
         let rb2 = 0.5 * 0.010 * 120.0 * a.cos();
         DriveUnit::new(DriveParams::default(), ConstantStiffness(k), rb1, rb2, a).unwrap()
+    }
+
+    #[test]
+    fn the_mesh_is_that_of_the_current_inputs_and_state() {
+        // The equation keeps its last mesh for the output read at the same state; new inputs at
+        // the same time and state must not be answered from it.
+        let inputs = DriveInputs {
+            motor_torque_nm: 2_000.0,
+            gear_speed_rad_s: 44.4,
+            ..Default::default()
+        };
+        let u = unit(1.5e9);
+        let mut sim = DriveSimulation::new(u.clone(), inputs, 0.0, 1e-5).unwrap();
+        sim.advance(1e-4).unwrap();
+        let (theta, omega) = sim.pinion();
+        let at = |inputs: &DriveInputs, t: f64| {
+            u.mesh(
+                theta,
+                omega,
+                &inputs.extrapolated_with(&InputRates::default(), t),
+            )
+        };
+        assert_eq!(sim.mesh(), at(&inputs, 1e-4));
+        let moved = DriveInputs {
+            gear_angle_rad: 44.4 * 1e-4 + 2e-6,
+            gear_center_z_m: 1e-5,
+            ..inputs
+        };
+        sim.set_inputs(moved).unwrap();
+        assert_eq!(sim.mesh(), at(&moved, 0.0));
+        assert_ne!(sim.mesh().force_n, at(&inputs, 1e-4).force_n);
     }
 
     #[test]
