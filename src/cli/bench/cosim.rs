@@ -119,6 +119,13 @@ pub fn run(
                     c.name, c.do_step_s, c.exchange_s, c.steps
                 );
             }
+            // What the FMUs' own steps cost, before any exchange: a floor for this split.
+            let stepping_s: f64 = cosim.timings.components.iter().map(|c| c.do_step_s).sum();
+            println!(
+                "      the FMUs' fmi2DoStep calls alone: {stepping_s:.3} s = {:.3} x standalone \
+                 (the exchange and the master come on top)",
+                stepping_s / standalone_s
+            );
             for c in &compared {
                 println!(
                     "      {:<20} e = {:9.3e} ({:.2} %)  rms diff = {:.4e} of rms {:.4e}  [{:.2e}]",
