@@ -11,7 +11,6 @@
 //! whole co-simulation within 1.3 times the standalone wall time (stretch: 0.1 %, 1.05 times).
 
 use std::path::Path;
-use std::time::Instant;
 
 use locogear::cosim::{
     COMPARED_CHANNELS, CosimControl, CosimOptions, SameOutput, compare_channels,
@@ -19,11 +18,46 @@ use locogear::cosim::{
 };
 use locogear::master::Algorithm;
 use locogear::simulate::scenario::decimation_factor;
-use locogear::simulate::{Channels, DiscardChannels, Scenario};
+use locogear::simulate::{DiscardChannels, Scenario};
 
+use super::{median, timed};
 use crate::cli::BadInput;
 
-/// Run the benchmark on the first `duration_s` seconds of the default scenario.
+/// Wall and thread CPU times of repeated runs (s).
+#[derive(Default)]
+struct Times {
+    wall: Vec<f64>,
+    cpu: Vec<f64>,
+}
+
+impl Times {
+    fn push(&mut self, wall_s: f64, cpu_s: Option<f64>) {
+        self.wall.push(wall_s);
+        if let Some(c) = cpu_s {
+            self.cpu.push(c);
+        }
+    }
+
+    /// The median CPU time, when every run has one.
+    fn cpu_median(&self) -> Option<f64> {
+        (!self.cpu.is_empty() && self.cpu.len() == self.wall.len())
+            .then(|| median(self.cpu.clone()))
+    }
+
+    fn cpu_text(&self) -> String {
+        self.cpu_median()
+            .map(|c| format!(" (CPU {c:.3} s)"))
+            .unwrap_or_default()
+    }
+
+    /// Median CPU time over that of `reference`.
+    fn cpu_ratio(&self, reference: &Times) -> Option<f64> {
+        Some(self.cpu_median()? / reference.cpu_median()?)
+    }
+}
+
+/// Run the benchmark on the first `duration_s` seconds of the default scenario, timing
+/// `repeats` alternating runs of the standalone solver and of each co-simulation.
 pub fn run(
     ssp: &Path,
     duration_s: f64,
@@ -31,6 +65,7 @@ pub fn run(
     steps: &[f64],
     algorithms: &[Algorithm],
     sample_hz: f64,
+    repeats: usize,
 ) -> anyhow::Result<()> {
     if !ssp.is_file() {
         return Err(BadInput(format!(
@@ -48,7 +83,8 @@ pub fn run(
     println!(
         "bench cosim: default scenario, {duration_s} s simulated, internal step {} s, crack \
          {crack_depth_mm} mm on drive 1, output at {sample_hz} Hz on both sides (the values at \
-         the communication points through one decimator)",
+         the communication points through one decimator); {repeats} alternating timed runs of \
+         the standalone solver and each co-simulation, medians",
         scenario.step_s
     );
     println!(
@@ -56,11 +92,20 @@ pub fn run(
          RMS(standalone)| / RMS(standalone)",
         0.5 * duration_s
     );
-    // The standalone run at each communication step's grid (a run per distinct step), timed.
-    let mut standalone: Vec<(f64, Channels, f64)> = Vec::new();
     let mut goal_met = true;
     let mut stretch_met = true;
     for &step_s in steps {
+        let factor = decimation_factor("bench.sample_hz", sample_hz, step_s)?;
+        // The standalone reference on this step's grid, for e (and its first timing).
+        let standalone_run =
+            || standalone_same_output(&scenario, step_s, factor, &COMPARED_CHANNELS);
+        let (reference, wall_s, cpu_s) = timed(standalone_run);
+        let (reference, _) = reference?;
+        let mut standalone = Times::default();
+        standalone.push(wall_s, cpu_s);
+        // Each co-simulation run is paired with the standalone run just before it (the first
+        // with the reference run above).
+        let mut reference_unpaired = true;
         for &algorithm in algorithms {
             let options = CosimOptions {
                 ssp: ssp.to_path_buf(),
@@ -72,44 +117,56 @@ pub fn run(
                 initial_inputs: Default::default(),
                 scenario: scenario.clone(),
             };
-            let factor = decimation_factor("bench.sample_hz", sample_hz, step_s)?;
-            if !standalone.iter().any(|(h, _, _)| *h == step_s) {
-                let t0 = Instant::now();
-                let (channels, summary) =
-                    standalone_same_output(&scenario, step_s, factor, &COMPARED_CHANNELS)?;
-                let wall_s = t0.elapsed().as_secs_f64();
-                println!(
-                    "  standalone on the grid of H = {step_s:.1e} s: {wall_s:.3} s wall (time loop \
-                     {:.3} s, RTF {:.2})",
-                    summary.wall_s, summary.real_time_factor
-                );
-                standalone.push((step_s, channels, wall_s));
+            let mut co = Times::default();
+            let mut ratios = Vec::new();
+            let mut last = None;
+            for _ in 0..repeats {
+                if !std::mem::take(&mut reference_unpaired) {
+                    let (run, wall_s, cpu_s) = timed(standalone_run);
+                    run?;
+                    standalone.push(wall_s, cpu_s);
+                }
+                let mut points = SameOutput::new(&COMPARED_CHANNELS, 1, factor)?;
+                let (cosim, wall_s, cpu_s) = timed(|| {
+                    run_cosim_into_with_points(
+                        &options,
+                        &CosimControl::default(),
+                        &mut |_| {},
+                        &mut DiscardChannels,
+                        &mut points,
+                    )
+                });
+                co.push(wall_s, cpu_s);
+                ratios.push(wall_s / standalone.wall[standalone.wall.len() - 1]);
+                last = Some((cosim?, points));
             }
-            let (reference, standalone_s) = standalone
-                .iter()
-                .find(|(h, _, _)| *h == step_s)
-                .map(|(_, c, w)| (c, *w))
-                .expect("just computed");
-            let mut points = SameOutput::new(&COMPARED_CHANNELS, 1, factor)?;
-            let t1 = Instant::now();
-            let cosim = run_cosim_into_with_points(
-                &options,
-                &CosimControl::default(),
-                &mut |_| {},
-                &mut DiscardChannels,
-                &mut points,
-            )?;
-            let cosim_s = t1.elapsed().as_secs_f64();
+            let (cosim, points) = last.expect("at least one run");
             let compared = compare_channels(
                 &points.channels,
-                reference,
+                &reference,
                 &COMPARED_CHANNELS,
                 0.5 * duration_s,
             )?;
-            let ratio = cosim_s / standalone_s;
+            let ratio = median(ratios.clone());
+            let standalone_s = median(standalone.wall.clone());
             println!(
-                "  {algorithm:<13} H = {step_s:.1e} s: wall {cosim_s:.3} s = {ratio:.3} x standalone \
-                 (initialisation {:.3} s, master's share of the stepping {:.1} %)",
+                "  standalone on the grid of H = {step_s:.1e} s: median wall {standalone_s:.3} s{} \
+                 over {} runs",
+                standalone.cpu_text(),
+                standalone.wall.len()
+            );
+            println!(
+                "  {algorithm:<13} H = {step_s:.1e} s: median wall {:.3} s{} = {ratio:.3} x \
+                 standalone (median of {} paired ratios, {:.3} to {:.3}{}; initialisation {:.3} \
+                 s, master's share of the stepping {:.1} %)",
+                median(co.wall.clone()),
+                co.cpu_text(),
+                ratios.len(),
+                ratios.iter().copied().fold(f64::INFINITY, f64::min),
+                ratios.iter().copied().fold(0.0, f64::max),
+                co.cpu_ratio(&standalone)
+                    .map(|r| format!("; CPU {r:.3} x"))
+                    .unwrap_or_default(),
                 cosim.timings.initialization_s,
                 100.0 * cosim.timings.master_share()
             );
@@ -122,8 +179,8 @@ pub fn run(
             // What the FMUs' own steps cost, before any exchange: a floor for this split.
             let stepping_s: f64 = cosim.timings.components.iter().map(|c| c.do_step_s).sum();
             println!(
-                "      the FMUs' fmi2DoStep calls alone: {stepping_s:.3} s = {:.3} x standalone \
-                 (the exchange and the master come on top)",
+                "      the FMUs' fmi2DoStep calls alone (last run): {stepping_s:.3} s = {:.3} x \
+                 the median standalone run (the exchange and the master come on top)",
                 stepping_s / standalone_s
             );
             for c in &compared {

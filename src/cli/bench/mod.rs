@@ -57,6 +57,10 @@ pub enum BenchWhat {
         /// Output rate of both runs (Hz); 1 / (rate step) must be whole for every step.
         #[arg(long, default_value_t = 2500.0)]
         sample_rate: f64,
+        /// Alternating timed runs of the standalone solver and of each co-simulation, 1 to 100
+        /// (the medians and the median of the paired ratios are printed).
+        #[arg(long, default_value_t = 3, value_parser = crate::cli::limits::count_in(1, 100))]
+        repeats: usize,
     },
     /// Cost of the general SSP master per component step (`locogear cosim --ssp FILE --record
     /// ...`) against the locomotive view (`locogear cosim` on the locomotive), alternating runs,
@@ -114,6 +118,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             steps,
             algorithms,
             sample_rate,
+            repeats,
         } => {
             let algorithms = if algorithms.is_empty() {
                 locogear::master::Algorithm::ALL.to_vec()
@@ -131,6 +136,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 &steps,
                 &algorithms,
                 sample_rate,
+                repeats,
             )
         }
         BenchWhat::Fmi { runs, calls } => fmi::run(runs, calls),
@@ -169,6 +175,18 @@ impl std::fmt::Display for Timing {
         }
         Ok(())
     }
+}
+
+/// `f()` with its wall time and this thread's CPU time (s; None where Linux does not expose it).
+pub(crate) fn timed<T>(f: impl FnOnce() -> T) -> (T, f64, Option<f64>) {
+    let c0 = thread_cpu_ns();
+    let t0 = Instant::now();
+    let out = f();
+    let wall = t0.elapsed().as_secs_f64();
+    let cpu = c0
+        .zip(thread_cpu_ns())
+        .map(|(a, b)| b.saturating_sub(a) as f64 * 1e-9);
+    (out, wall, cpu)
 }
 
 fn thread_cpu_ns() -> Option<u64> {
