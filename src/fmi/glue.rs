@@ -1026,27 +1026,17 @@ pub unsafe fn fmi2SetRealInputDerivatives<M: FmuModel>(
             let mut i = 0;
             while i < vrs.len() {
                 let (r, k) = (vrs[i], orders[i]);
-                match inst.lookup.run(&vrs[i..]) {
-                    // Consecutive Real inputs of one class, the same order: one model call.
-                    Some((class, n))
-                        if n > 1
-                            && class.var_type == VarType::Real
-                            && class.causality == Causality::Input
-                            && k >= 1 =>
-                    {
-                        let n = orders[i..i + n].iter().take_while(|&&o| o == k).count();
-                        inst.model
-                            .set_real_input_derivative_run(r, k as u32, &values[i..i + n])
-                            .map_err(model_err)?;
-                        i += n;
-                    }
-                    _ => {
-                        derivative_variable(inst, r, Causality::Input, k)?;
-                        inst.model
-                            .set_real_input_derivative(r, k as u32, values[i])
-                            .map_err(model_err)?;
-                        i += 1;
-                    }
+                let run = derivative_run(inst, &vrs[i..], &orders[i..], Causality::Input, u32::MAX);
+                if let Some(n) = run {
+                    let x = &values[i..i + n];
+                    let set = inst.model.set_real_input_derivative_run(r, k as u32, x);
+                    set.map_err(model_err)?;
+                    i += n;
+                } else {
+                    derivative_variable(inst, r, Causality::Input, k)?;
+                    let set = inst.model.set_real_input_derivative(r, k as u32, values[i]);
+                    set.map_err(model_err)?;
+                    i += 1;
                 }
             }
             Ok(fmi2OK)
@@ -1082,37 +1072,29 @@ pub unsafe fn fmi2GetRealOutputDerivatives<M: FmuModel>(
                     slice_mut(value, n, "value")?,
                 )
             };
+            let top = M::MAX_OUTPUT_DERIVATIVE_ORDER;
             let mut i = 0;
             while i < vrs.len() {
                 let (r, k) = (vrs[i], orders[i]);
-                match inst.lookup.run(&vrs[i..]) {
-                    // Consecutive Real outputs of one class, the same valid order: one call.
-                    Some((class, n))
-                        if n > 1
-                            && class.var_type == VarType::Real
-                            && class.causality == Causality::Output
-                            && (1..=M::MAX_OUTPUT_DERIVATIVE_ORDER as i32).contains(&k) =>
-                    {
-                        let n = orders[i..i + n].iter().take_while(|&&o| o == k).count();
-                        inst.model
-                            .get_real_output_derivative_run(r, k as u32, &mut out[i..i + n])
-                            .map_err(model_err)?;
-                        i += n;
+                if let Some(n) =
+                    derivative_run(inst, &vrs[i..], &orders[i..], Causality::Output, top)
+                {
+                    let x = &mut out[i..i + n];
+                    let got = inst.model.get_real_output_derivative_run(r, k as u32, x);
+                    got.map_err(model_err)?;
+                    i += n;
+                } else {
+                    derivative_variable(inst, r, Causality::Output, k)?;
+                    if k as u32 > top {
+                        return Err(format!(
+                            "order {k} of value reference {r}: beyond maxOutputDerivativeOrder = {top}"
+                        ));
                     }
-                    _ => {
-                        derivative_variable(inst, r, Causality::Output, k)?;
-                        if k as u32 > M::MAX_OUTPUT_DERIVATIVE_ORDER {
-                            return Err(format!(
-                                "order {k} of value reference {r}: beyond maxOutputDerivativeOrder = {}",
-                                M::MAX_OUTPUT_DERIVATIVE_ORDER
-                            ));
-                        }
-                        out[i] = inst
-                            .model
-                            .get_real_output_derivative(r, k as u32)
-                            .map_err(model_err)?;
-                        i += 1;
-                    }
+                    out[i] = inst
+                        .model
+                        .get_real_output_derivative(r, k as u32)
+                        .map_err(model_err)?;
+                    i += 1;
                 }
             }
             Ok(fmi2OK)
@@ -1122,6 +1104,31 @@ pub unsafe fn fmi2GetRealOutputDerivatives<M: FmuModel>(
 
 /// Check that `vr` is a Real variable of `causality` and `order` >= 1.
 #[inline(always)]
+/// The run at the start of a derivative call's `vrs` and `orders` (at least two consecutive Real
+/// variables of `causality` and of one class, all with the order `orders[0]`, which lies in
+/// `1..=max_order`): how many; None when the first value is to take the checked one-by-one path.
+fn derivative_run<M: FmuModel>(
+    inst: &Instance<M>,
+    vrs: &[u32],
+    orders: &[fmi2Integer],
+    causality: Causality,
+    max_order: u32,
+) -> Option<usize> {
+    let k = orders[0];
+    match inst.lookup.run(vrs) {
+        Some((class, n))
+            if n > 1
+                && class.var_type == VarType::Real
+                && class.causality == causality
+                && k >= 1
+                && k as u32 <= max_order =>
+        {
+            Some(orders[..n].iter().take_while(|&&o| o == k).count())
+        }
+        _ => None,
+    }
+}
+
 fn derivative_variable<M: FmuModel>(
     inst: &Instance<M>,
     vr: u32,

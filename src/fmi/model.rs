@@ -224,23 +224,17 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// into `out`. The layer calls it for a run of consecutive references of one class in an
     /// fmi2GetReal call (a master reading a block of outputs), each checked to be a Real
     /// variable, so that a model keeping such a block together copies it instead of decoding
-    /// each reference. The default reads them one by one; an override must give exactly what
-    /// `get_real` gives, and the same first error.
+    /// each reference. The default reads them one by one ([`each`]); an override must give
+    /// exactly what `get_real` gives, and the same first error.
     fn get_real_run(&self, first: u32, out: &mut [f64]) -> Result<(), ModelError> {
-        for (vr, o) in (first..).zip(out.iter_mut()) {
-            *o = self.get_real(vr)?;
-        }
-        Ok(())
+        each::get_real(self, first, out)
     }
 
     /// [`FmuModel::set_real`] of `values` to the consecutive value references from `first`,
     /// which the layer checked to be settable Real variables of one class, with finite values
     /// (see [`FmuModel::get_real_run`]). The default writes them one by one, in order.
     fn set_real_run(&mut self, first: u32, values: &[f64]) -> Result<(), ModelError> {
-        for (vr, &x) in (first..).zip(values) {
-            self.set_real(vr, x)?;
-        }
-        Ok(())
+        each::set_real(self, first, values)
     }
 
     /// [`FmuModel::set_real_input_derivative`] of one `order` for the consecutive Real inputs
@@ -251,10 +245,7 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
         order: u32,
         values: &[f64],
     ) -> Result<(), ModelError> {
-        for (vr, &x) in (first..).zip(values) {
-            self.set_real_input_derivative(vr, order, x)?;
-        }
-        Ok(())
+        each::set_real_input_derivative(self, first, order, values)
     }
 
     /// [`FmuModel::get_real_output_derivative`] of one `order` for the consecutive Real outputs
@@ -265,10 +256,7 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
         order: u32,
         out: &mut [f64],
     ) -> Result<(), ModelError> {
-        for (vr, o) in (first..).zip(out.iter_mut()) {
-            *o = self.get_real_output_derivative(vr, order)?;
-        }
-        Ok(())
+        each::get_real_output_derivative(self, first, order, out)
     }
 
     /// Initialization Mode (FMI 2.0.5 section 4.2.4 lets a master read the InitialUnknowns
@@ -291,4 +279,53 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// Advance from `t` to exactly `t + h` (h > 0) with the model's own internal sub-steps,
     /// holding the inputs constant over the step.
     fn do_step(&mut self, t: f64, h: f64, log: &mut dyn ModelLog) -> Result<(), ModelError>;
+}
+
+/// The one-by-one forms of the run methods of [`FmuModel`] (their defaults; an override calls them
+/// for the runs it does not keep together): each reference from `first` in order, the first error
+/// returned.
+pub mod each {
+    use super::{FmuModel, ModelError};
+
+    /// [`FmuModel::get_real`] of `first..first + out.len()`.
+    pub fn get_real<M: FmuModel>(m: &M, first: u32, out: &mut [f64]) -> Result<(), ModelError> {
+        for (vr, o) in (first..).zip(out.iter_mut()) {
+            *o = m.get_real(vr)?;
+        }
+        Ok(())
+    }
+
+    /// [`FmuModel::set_real`] of `values` from `first`.
+    pub fn set_real<M: FmuModel>(m: &mut M, first: u32, values: &[f64]) -> Result<(), ModelError> {
+        for (vr, &x) in (first..).zip(values) {
+            m.set_real(vr, x)?;
+        }
+        Ok(())
+    }
+
+    /// [`FmuModel::set_real_input_derivative`] of `order` for `values` from `first`.
+    pub fn set_real_input_derivative<M: FmuModel>(
+        m: &mut M,
+        first: u32,
+        order: u32,
+        values: &[f64],
+    ) -> Result<(), ModelError> {
+        for (vr, &x) in (first..).zip(values) {
+            m.set_real_input_derivative(vr, order, x)?;
+        }
+        Ok(())
+    }
+
+    /// [`FmuModel::get_real_output_derivative`] of `order` for `first..first + out.len()`.
+    pub fn get_real_output_derivative<M: FmuModel>(
+        m: &M,
+        first: u32,
+        order: u32,
+        out: &mut [f64],
+    ) -> Result<(), ModelError> {
+        for (vr, o) in (first..).zip(out.iter_mut()) {
+            *o = m.get_real_output_derivative(vr, order)?;
+        }
+        Ok(())
+    }
 }

@@ -47,7 +47,7 @@ use crate::drive::{
     DriveInputs, DriveSimulation, DriveStepError, DriveUnit, InputRates, MeshState,
 };
 use crate::fmi::derivatives::SubstepHistory;
-use crate::fmi::model::{FmuModel, LogKind, ModelError, ModelInfo, ModelLog};
+use crate::fmi::model::{FmuModel, LogKind, ModelError, ModelInfo, ModelLog, each};
 use crate::fmi::parameter;
 use crate::fmi::variables::Variable;
 use crate::gear::{PairGeometry, TvmsTable};
@@ -317,23 +317,7 @@ impl FmuModel for GearTransmission {
                 self.history
                     .derivative_run(column, order as usize, top, out);
             }
-            None => {
-                for (vr, o) in (first..).zip(out.iter_mut()) {
-                    *o = self.output_derivative(vr, order)?;
-                }
-            }
-        }
-        Ok(())
-    }
-
-    fn set_real_input_derivative_run(
-        &mut self,
-        first: u32,
-        order: u32,
-        values: &[f64],
-    ) -> Result<(), ModelError> {
-        for (vr, &x) in (first..).zip(values) {
-            self.set_input_rate(vr, order, x)?;
+            None => each::get_real_output_derivative(self, first, order, out)?,
         }
         Ok(())
     }
@@ -346,9 +330,7 @@ impl FmuModel for GearTransmission {
         } else if at + n <= INPUTS {
             out.copy_from_slice(&self.inputs.to_array()[at..at + n]);
         } else {
-            for (vr, o) in (first..).zip(out.iter_mut()) {
-                *o = self.get_real(vr)?;
-            }
+            each::get_real(self, first, out)?;
         }
         Ok(())
     }
@@ -356,10 +338,7 @@ impl FmuModel for GearTransmission {
     fn set_real_run(&mut self, first: u32, values: &[f64]) -> Result<(), ModelError> {
         let (at, n) = (first as usize, values.len());
         if at + n > INPUTS {
-            for (vr, &x) in (first..).zip(values) {
-                self.set_real(vr, x)?;
-            }
-            return Ok(());
+            return each::set_real(self, first, values);
         }
         // As `set_real` input by input: the set values and the current inputs take them.
         self.outputs.set(None);

@@ -36,6 +36,7 @@ use super::variables::*;
 use crate::InputError;
 use crate::drive::{DriveInputs, LineOfAction};
 use crate::fmi::derivatives::InputDerivatives;
+use crate::fmi::model::each;
 use crate::fmi::parameter;
 use crate::fmi::{FmuModel, LogKind, ModelError, ModelInfo, ModelLog, VarType, Variable};
 use crate::integrate::{StepError, Zhai};
@@ -781,10 +782,7 @@ impl FmuModel for LocomotiveTrack {
             out.copy_from_slice(&run.connector_block(k, 0)[at..at + out.len()]);
             return Ok(());
         }
-        for (vr, o) in (first..).zip(out.iter_mut()) {
-            *o = self.get_real(vr)?;
-        }
-        Ok(())
+        each::get_real(self, first, out)
     }
 
     fn set_real_run(&mut self, first: u32, values: &[f64]) -> Result<(), ModelError> {
@@ -808,10 +806,7 @@ impl FmuModel for LocomotiveTrack {
             }
             return Ok(());
         }
-        for (vr, &x) in (first..).zip(values) {
-            self.set_real(vr, x)?;
-        }
-        Ok(())
+        each::set_real(self, first, values)
     }
 
     fn set_real_input_derivative_run(
@@ -828,10 +823,7 @@ impl FmuModel for LocomotiveTrack {
             }
             return Ok(());
         }
-        for (vr, &x) in (first..).zip(values) {
-            self.set_load_derivative(vr, order, x)?;
-        }
-        Ok(())
+        each::set_real_input_derivative(self, first, order, values)
     }
 
     fn get_real_output_derivative_run(
@@ -847,10 +839,7 @@ impl FmuModel for LocomotiveTrack {
             out.copy_from_slice(&run.connector_block(k, order as usize)[at..at + out.len()]);
             return Ok(());
         }
-        for (vr, o) in (first..).zip(out.iter_mut()) {
-            *o = self.output_derivative(vr, order)?;
-        }
-        Ok(())
+        each::get_real_output_derivative(self, first, order, out)
     }
 
     fn real_outputs_finite(&self) -> Option<bool> {
