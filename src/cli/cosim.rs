@@ -105,8 +105,9 @@ pub struct Args {
 
 /// The system to run: a package found on disk, or one written into a private temporary folder
 /// (deleted with it) from the FMUs found.
-struct SystemPackage {
-    path: PathBuf,
+pub(crate) struct SystemPackage {
+    /// The package to run.
+    pub(crate) path: PathBuf,
     _built_in: Option<tempfile::TempDir>,
 }
 
@@ -156,7 +157,7 @@ fn has_fmus(dir: &Path) -> bool {
 }
 
 /// The package of `--ssp`, or the one the search of [`Args::ssp`] finds.
-fn system_package(ssp: Option<&Path>) -> anyhow::Result<SystemPackage> {
+pub(crate) fn system_package(ssp: Option<&Path>) -> anyhow::Result<SystemPackage> {
     let found = |path: PathBuf| SystemPackage {
         path,
         _built_in: None,

@@ -21,7 +21,6 @@ use locogear::simulate::scenario::decimation_factor;
 use locogear::simulate::{DiscardChannels, Scenario};
 
 use super::{median, timed};
-use crate::cli::BadInput;
 
 /// Wall and thread CPU times of repeated runs (s).
 #[derive(Default)]
@@ -67,13 +66,6 @@ pub fn run(
     sample_hz: f64,
     repeats: usize,
 ) -> anyhow::Result<()> {
-    if !ssp.is_file() {
-        return Err(BadInput(format!(
-            "{} is missing: run tools/build-fmus first",
-            ssp.display()
-        ))
-        .into());
-    }
     let mut scenario = Scenario {
         duration_s,
         sample_rate_hz: sample_hz,
@@ -81,10 +73,11 @@ pub fn run(
     };
     scenario.crack.depth_mm = crack_depth_mm;
     println!(
-        "bench cosim: default scenario, {duration_s} s simulated, internal step {} s, crack \
+        "bench cosim: {}, default scenario, {duration_s} s simulated, internal step {} s, crack \
          {crack_depth_mm} mm on drive 1, output at {sample_hz} Hz on both sides (the values at \
          the communication points through one decimator); {repeats} alternating timed runs of \
          the standalone solver and each co-simulation, medians",
+        ssp.display(),
         scenario.step_s
     );
     println!(

@@ -39,9 +39,10 @@ pub enum BenchWhat {
     /// channels and wall time, per algorithm and communication step (goal: e < 1 %, wall within
     /// 1.3 times standalone, for the default algorithm at 2e-5 and 8e-5 s).
     Cosim {
-        /// The system package built by tools/build-fmus.
-        #[arg(long, default_value = "systems/locomotive.ssp")]
-        ssp: std::path::PathBuf,
+        /// The system package built by tools/build-fmus (default: found as `locogear cosim`
+        /// finds it: ./systems/locomotive.ssp, $LOCOGEAR_FMU_DIR, then beside the executable).
+        #[arg(long)]
+        ssp: Option<std::path::PathBuf>,
         /// Simulated seconds of the default scenario.
         #[arg(long, default_value_t = 2.0)]
         duration: f64,
@@ -129,8 +130,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                     .collect::<Result<Vec<_>, _>>()
                     .map_err(|e| crate::cli::BadInput(format!("--algorithms: {e}")))?
             };
+            let system = crate::cli::cosim::system_package(ssp.as_deref())?;
             cosim::run(
-                &ssp,
+                &system.path,
                 duration,
                 crack_depth,
                 &steps,
